@@ -1,0 +1,40 @@
+# sonine_gen: `make` regenerates generated/ from derivations/; see README.md.
+SHELL := /bin/bash
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed-stamp
+SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
+
+.PHONY: all generated run test check-generated bench clean-venv
+
+all: generated
+
+$(STAMP): pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[test,plot]"
+	touch $(STAMP)
+
+generated: $(STAMP)
+	$(PY) derivations/build.py
+
+# Main job: regenerate, then print the default scene's table.
+run: generated
+	$(PY) -m sonine_gen eval
+
+# Regenerated output must equal the committed one (only inside a git checkout).
+check-generated: generated
+	@if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
+	  git diff --exit-code --stat -- generated && echo "generated/ is up to date"; \
+	  untracked=$$(git ls-files --others --exclude-standard -- generated); \
+	  if [ -n "$$untracked" ]; then echo "untracked generated files: $$untracked"; exit 1; fi; \
+	fi
+
+test: check-generated
+	$(PY) -m pytest -q
+
+bench: generated
+	$(PY) benchmarks/bench_evaluate.py
+
+clean-venv:
+	rm -rf $(VENV)

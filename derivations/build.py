@@ -1,0 +1,55 @@
+"""Regenerate everything under generated/ from the scenes of derivations/model.py.
+
+Run by `make` (default target).  Output is byte-for-byte reproducible: hash
+randomisation is switched off (the script re-executes itself with PYTHONHASHSEED=0) and
+files are written atomically and only when their content changes.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+if os.environ.get("PYTHONHASHSEED") != "0":  # deterministic set iteration inside SymPy
+    os.environ["PYTHONHASHSEED"] = "0"
+    os.execv(sys.executable, [sys.executable, *sys.argv])
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+from tqdm import tqdm  # noqa: E402
+
+import model  # noqa: E402
+from sonine_gen import codegen  # noqa: E402
+
+PRODUCER = "derivations/build.py (sonine_gen.codegen)"
+INIT = '''"""Generated evaluators (see derivations/build.py). Import only numpy."""
+'''
+
+
+def write(path: Path, text: str) -> bool:
+    if path.exists() and path.read_text() == text:
+        return False
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+    return True
+
+
+def main() -> int:
+    out = ROOT / "generated"
+    out.mkdir(exist_ok=True)
+    jobs = [("tracer_d3", model.general_scene), ("tracer_dilute_d3", model.dilute_scene)]
+    changed = [write(out / "__init__.py", INIT)]
+    for name, make_scene in tqdm(jobs, desc="scenes", unit="scene"):
+        scene = make_scene()
+        changed.append(write(out / f"{name}.py", codegen.numpy_module(scene, PRODUCER)))
+        changed.append(write(out / f"{name}.tex", codegen.latex_document(scene, PRODUCER)))
+    print(f"generated/: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

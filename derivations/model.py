@@ -1,0 +1,398 @@
+"""Tracer diffusion in a granular suspension: the model of the paper in SymPy.
+
+Reads like Secs. II-V and Appendices A-D of the paper; equation labels in brackets.  The
+engine (``sonine_gen``) provides the scene container, the Sonine truncations, the
+l'Hopital derivatives of the steady state and the printers; this file holds the physics.
+
+What is taken from the paper, and how it is checked (tests/ and docs/errata.md):
+
+* closures 5.1-5.3, 2.10, 2.21-2.22 (d = 3): transcribed (they are models, not results);
+* collision frequencies nu1..nu6 (c1-c10) and zeta0 (2.27): Appendix C as printed, with the
+  stray lambda of c10 read as xi; every one is checked against a direct quadrature of its
+  defining integral (b3-b5, b11-b13, 2.25) in ``tests/test_collision_integrals.py``;
+* K0 moments (b7b, b14) and the chemical-potential terms of b21/b22.2: checked against a
+  quadrature of 3.16;
+* Fokker-Planck moments: derived in ``tests/test_fokker_planck.py`` by integrating the
+  operator of 3.7 against V and S0 (this decides b9 against b15: b15 is right);
+* moments of the source terms 3.11-3.13: X2* gains theta*Delta_theta0/tau0^2 (f0 depends on
+  T through tau0(theta)); derived in ``tests/test_source_moments.py``;
+* Delta_theta0 and Delta_phi0: derived here from d1-d2 by l'Hopital's rule
+  (``sonine_gen.steady``), compared with d4, d5 in the tests;
+* host coefficients a*, c* (a5-a7): inputs from the host's own theory (GGG19a).
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import sympy as sp
+
+from sonine_gen import steady
+from sonine_gen.scene import Def, Param, Root, Scene
+from sonine_gen.sonine import SonineSystem
+from sonine_gen.symbols import alpha, alpha0, d, lam, mu, omega, phi, tau0, tex, theta
+
+half = sp.Rational(1, 2)
+pi = sp.pi
+
+
+def R(s: str) -> sp.Rational:
+    """Exact decimal constant of a closure (e.g. the fit coefficients of 2.22)."""
+    return sp.Rational(s)
+
+
+def real(name: str) -> sp.Symbol:
+    return sp.Symbol(name, real=True)
+
+
+def pos(name: str) -> sp.Symbol:
+    return sp.Symbol(name, positive=True)
+
+
+#: Upper end of the admitted volume fractions: a(phi) of 2.22 stays in (0, 1] below it and
+#: it is below random close packing (0.64).  The Enskog equation itself is reliable only up to
+#: about 0.25 for strong inelasticity (Sec. II).
+PHI_MAX = 0.6
+
+INPUT_DOCS = {
+    "mu": "mass ratio m0/m",
+    "omega": "diameter ratio sigma0/sigma",
+    "alpha": "grain-grain coefficient of restitution",
+    "alpha0": "tracer-grain coefficient of restitution",
+    "phi": "solid volume fraction (2.9)",
+    "tex": "reduced bath temperature T_ex* (2.20)",
+    "lam": "lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))",
+}
+INF = float("inf")
+PARAMS = {
+    "mu": Param(mu, 0.0, INF, doc=INPUT_DOCS["mu"]),
+    "omega": Param(omega, 0.0, INF, doc=INPUT_DOCS["omega"]),
+    "alpha": Param(alpha, 0.0, 1.0, hi_open=False, doc=INPUT_DOCS["alpha"]),
+    "alpha0": Param(alpha0, 0.0, 1.0, hi_open=False, doc=INPUT_DOCS["alpha0"]),
+    "phi": Param(phi, 0.0, PHI_MAX, doc=INPUT_DOCS["phi"]),
+    "tex": Param(tex, 0.0, INF, doc=INPUT_DOCS["tex"]),
+    "lam": Param(lam, 0.0, INF, doc=INPUT_DOCS["lam"]),
+}
+
+# --------------------------------------------------------------------------- closures
+M_ = 1 / (1 + mu)  # M = m/(m+m0)
+M0_ = mu / (1 + mu)  # M0 = m0/(m+m0)
+sbar_ = (1 + omega) / 2  # sigma-bar/sigma
+
+chi_e = (1 - phi / 2) / (1 - phi) ** 3  # 5.1 (Carnahan-Starling)
+chi0_e = (  # 5.2 (Boublik)
+    1 / (1 - phi)
+    + 3 * omega / (1 + omega) * phi / (1 - phi) ** 2
+    + 2 * omega**2 / (1 + omega) ** 2 * phi**2 / (1 - phi) ** 3
+)
+# 5.3 without C3 + ln n0 (constants at fixed n0: only d/dphi of it enters)
+mu0T_e = (
+    -sp.log(1 - phi)
+    + 3 * omega * phi / (1 - phi)
+    + 3 * omega**2 * (sp.log(1 - phi) + phi * (2 - phi) / (1 - phi) ** 2)
+    - omega**3 * (2 * sp.log(1 - phi) + phi * (1 - 6 * phi + 3 * phi**2) / (1 - phi) ** 3)
+)
+Rfun_e = 10 * phi / (1 - phi) + (1 - phi) ** 3 * (1 + R("1.5") * sp.sqrt(phi))  # 2.10
+a_e = 1 - R("2.660") * phi + R("9.096") * phi**2 - R("11.338") * phi**3  # 2.22
+R0fun_e = 1 + (Rfun_e - 1) * (a_e * omega + (1 - a_e) * omega**2)  # 2.21
+lam_e = sp.sqrt(2) * pi ** (d / 2) / (2**d * d * sp.gamma(d / 2) * phi) * Rfun_e / sp.sqrt(tex)  # 2.20
+lam0_over_lam_e = omega / mu * R0fun_e / Rfun_e  # 3.10b
+pstar_e = 1 + 2 ** (d - 2) * chi_e * phi * (1 + alpha)  # 3.15
+
+
+def phi_d(e: sp.Expr) -> sp.Expr:
+    """phi * d e/d phi at fixed T, T_ex*, n0."""
+    return phi * sp.diff(e, phi)
+
+
+def phi_dln(e: sp.Expr) -> sp.Expr:
+    """phi * d ln(e)/d phi, with the logarithm expanded first so constant factors drop out."""
+    return sp.expand(phi * sp.diff(sp.expand_log(sp.log(e), force=True), phi))
+
+
+def general_closure() -> dict[str, sp.Expr]:
+    """Closure quantities of the d = 3 suspension at finite density (inputs phi, tex)."""
+    return {
+        "chi": chi_e,
+        "chi0": chi0_e,
+        "R": Rfun_e,
+        "R0": R0fun_e,
+        "lam": lam_e,
+        "lam0_over_lam": lam0_over_lam_e,
+        "phi_dlnchi": phi_dln(chi_e),
+        "phi_dlnchi0": phi_dln(chi0_e),
+        "phi_dlnR": phi_dln(Rfun_e),
+        "phi_dlnlam": phi_dln(lam_e),
+        "phi_dlnlam0": phi_dln(lam_e * lam0_over_lam_e),
+        "pstar": pstar_e,
+        "dpstar": pstar_e + phi_d(pstar_e),
+        "phi_dmu0": phi_d(mu0T_e),
+        "phi": phi,
+    }
+
+
+def dilute_closure() -> dict[str, sp.Expr]:
+    """The phi -> 0 limit of :func:`general_closure` at fixed lambda (the dilute scene).
+
+    lambda ~ R(phi)/(phi sqrt(T_ex*)) diverges as phi -> 0 at fixed T_ex*, so the dilute
+    limit of the paper (written at fixed gamma*) holds lambda fixed: T_ex* is eliminated in
+    favour of lambda.  Each value is SymPy's limit of the finite-density expression; note
+    phi dln(lambda)/dphi -> -1, which keeps phi*Delta_phi0 finite and non-zero.
+    """
+    out = {}
+    for k, e in general_closure().items():
+        if k == "lam":
+            out[k] = lam
+            continue
+        e = e.subs(sp.sqrt(tex), sp.Symbol("_sqrt_tex", positive=True))  # tex cancels
+        out[k] = sp.limit(e, phi, 0, "+")
+    return out
+
+
+# ------------------------------------------------------------------------ the model
+def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
+    """All steps of the model for a closure; returns a namespace with steps and outputs."""
+    steps: list = []
+    S = {}
+
+    def define(name, expr, label="", doc="", latex="", kind=real):
+        sym = kind(name)
+        steps.append(Def(sym, sp.sympify(expr), doc=doc, label=label, latex=latex))
+        S[name] = sym
+        return sym
+
+    # --- closures (numbers are folded away by the scene)
+    M = define("M", M_, doc="m/(m+m0)", latex="M", kind=pos)
+    M0 = define("M0", M0_, doc="m0/(m+m0)", latex="M_0", kind=pos)
+    chi = define("chi", closure["chi"], "5.1", latex=r"\chi^{(0)}", kind=pos)
+    chi0 = define("chi0", closure["chi0"], "5.2", latex=r"\chi_0^{(0)}", kind=pos)
+    lam_ = define("lambda_", closure["lam"], "2.20", latex=r"\lambda", kind=pos)
+    lam0 = define("lambda0", closure["lam0_over_lam"] * lam_, "3.10b", latex=r"\lambda_0", kind=pos)
+    ph = closure["phi"]
+    phi_dlnchi = define("phi_dlnchi", closure["phi_dlnchi"], latex=r"\phi\partial_\phi\ln\chi^{(0)}")
+    phi_dlnchi0 = define("phi_dlnchi0", closure["phi_dlnchi0"], latex=r"\phi\partial_\phi\ln\chi_0^{(0)}")
+    phi_dlnR = define("phi_dlnR", closure["phi_dlnR"], latex=r"\phi\partial_\phi\ln R")
+    phi_dlnlam = define("phi_dlnlam", closure["phi_dlnlam"], latex=r"\phi\partial_\phi\ln\lambda")
+    phi_dlnlam0 = define("phi_dlnlam0", closure["phi_dlnlam0"], latex=r"\phi\partial_\phi\ln\lambda_0")
+    pstar = define("pstar", closure["pstar"], "3.15", latex="p^*")
+    dpstar = define("dpstar", closure["dpstar"], latex=r"p^*+\phi\partial_\phi p^*")
+    phi_dmu0 = define("phi_dmu0", closure["phi_dmu0"], "5.3", latex=r"\phi\partial_\phi(\mu_0/T)")
+
+    # --- steady state of the grains (2.17, 2.18): with theta = (1+u)^-2 the cubic 2.18 is
+    # u^3 + 3u^2 + 2u = eps, convex and increasing for u >= 0, no cancellation as alpha -> 1.
+    zeta = define(
+        "zeta",
+        sp.sqrt(2) * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * chi * (1 - alpha**2),
+        "2.17",
+        latex=r"\zeta^*",
+    )
+    eps = define("eps", zeta / (2 * lam_), "2.20.1", latex=r"\varepsilon")
+    u = pos("u_theta")
+    steps.append(
+        Root(
+            u,
+            u**3 + 3 * u**2 + 2 * u - eps,
+            sp.Min(eps / 2, sp.cbrt(eps)),
+            doc="theta = (1+u)^-2 solves 2.18",
+            label="2.18",
+            latex=r"u_\theta",
+        )
+    )
+    th = define("theta", 1 / (1 + u) ** 2, "2.18", latex=r"\theta", kind=pos)
+    gamma = define("gamma", lam_ / sp.sqrt(th), latex=r"\gamma^*", kind=pos)
+
+    # --- steady state of the tracer (2.27, 2.29)
+    beta_ = pos("_beta")
+    zeta0_of_beta = (
+        4 * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * chi0 * M * sbar_ ** (d - 1)
+        * sp.sqrt((1 + beta_) / beta_) * (1 + alpha0) * (1 - M * (1 + beta_) * (1 + alpha0) / 2)
+    )  # 2.27
+    t0 = pos("tau0")
+    gamma0_ = lam0 / sp.sqrt(th)
+    c = M * (1 + alpha0) / 2
+    steps.append(
+        Root(
+            t0,
+            # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta): convex and increasing in tau0
+            # at the root (docs/steady_state.md); its unique positive root is physical.
+            t0 * zeta0_of_beta.subs(beta_, mu / t0) + 2 * gamma0_ * (t0 - 1 / th),
+            sp.Max(1 / th, c * mu / (1 - c)),
+            doc="the temperature ratio T0/T",
+            label="2.29",
+            latex=r"\tau_0",
+        )
+    )
+    beta = define("beta", mu / t0, "2.28", latex=r"\beta", kind=pos)
+    gamma0 = define("gamma0", lam0 / sp.sqrt(th), latex=r"\gamma_0^*", kind=pos)
+    zeta0 = define("zeta0", zeta0_of_beta.subs(beta_, beta), "2.27", latex=r"\zeta_0^*")
+    beta_dzeta0 = define(
+        "beta_dzeta0", (beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta),
+        latex=r"\beta\partial_\beta\zeta_0^*",
+    )
+
+    # --- collision frequencies (Appendix C, c1-c10; lambda of c10 read as xi)
+    xi = define("xi", M0 * (1 - 1 / t0), latex=r"\xi")
+    pre = pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * sbar_ ** (d - 1) * chi0
+    pre2 = pre / (d + 2)
+    q = 2 * alpha0**2 - (d + 3) / 2 * alpha0 + d + 1
+    b = beta
+    A = define("nuA", (
+        2 * M**2 * ((1 + b) / b) ** 2 * q * (d + 5 + (d + 2) * b)
+        - M * (1 + b) * (
+            xi * b**-2 * ((d + 5) + (d + 2) * b) * ((11 + d) * alpha0 - 5 * d - 7)
+            - b**-1 * (20 + d * (15 - 7 * alpha0) + d**2 * (1 - alpha0) - 28 * alpha0)
+            - (d + 2) ** 2 * (1 - alpha0)
+        )
+        + 3 * (d + 3) * xi**2 * b**-2 * (d + 5 + (d + 2) * b)
+        + 2 * xi * b**-1 * (24 + 11 * d + d**2 + (d + 2) ** 2 * b)
+        + (d + 2) * b**-1 * (d + 3 + (d + 8) * b)
+        - (d + 2) * (1 + b) * b**-2 * (d + 3 + (d + 2) * b)
+    ), "c7", latex="A")
+    B = define("nuB", (
+        (d + 2) * (1 + 2 * xi)
+        + M * (1 + b) * ((d + 2) * (1 - alpha0) - ((11 + d) * alpha0 - 5 * d - 7) * xi / b)
+        + 3 * (d + 3) * xi**2 / b
+        + 2 * M**2 * q / b * (1 + b) ** 2
+        - (d + 2) / b * (1 + b)
+    ), "c8", latex="B")
+    C = define("nuC", (
+        2 * M**2 * (1 + b) ** 2 * q * (d + 2 + (d + 5) * b)
+        - M * (1 + b) * (
+            xi * (d + 2 + (d + 5) * b) * ((11 + d) * alpha0 - 5 * d - 7)
+            + b * (20 + d * (15 - 7 * alpha0) + d**2 * (1 - alpha0) - 28 * alpha0)
+            + (d + 2) ** 2 * (1 - alpha0)
+        )
+        + 3 * (d + 3) * xi**2 * (d + 2 + (d + 5) * b)
+        - 2 * xi * ((d + 2) ** 2 + (24 + 11 * d + d**2) * b)
+        + (d + 2) * b * (d + 8 + (d + 3) * b)
+        - (d + 2) * (1 + b) * (d + 2 + (d + 3) * b)
+    ), "c9", latex="C")
+    Dc = define("nuD", (
+        (d + 2) * (2 * xi - b)
+        + M * (1 + b) * ((d + 2) * (1 - alpha0) + ((11 + d) * alpha0 - 5 * d - 7) * xi)  # erratum: xi, not lambda
+        - 3 * (d + 3) * xi**2
+        - 2 * M**2 * q * (1 + b) ** 2
+        + (d + 2) * (1 + b)
+    ), "c10", latex="D")
+    nu1 = define("nu1", 2 * pre * M * (1 + alpha0) * sp.sqrt((1 + b) / b), "c1", latex=r"\nu_1^*")
+    nu2 = define("nu2", pre * M * (1 + alpha0) / sp.sqrt(b * (1 + b)), "c2", latex=r"\nu_2^*")
+    nu3 = define("nu3", -pre * M**2 / M0 * (1 + alpha0) * b ** sp.Rational(5, 2) / sp.sqrt(1 + b), "c3", latex=r"\nu_3^*")
+    nu4 = define("nu4", pre2 * M * (1 + alpha0) * (b / (1 + b)) ** sp.Rational(3, 2) * (A - (d + 2) * (1 + b) / b * B), "c4", latex=r"\nu_4^*")
+    nu5 = define("nu5", 2 * pre2 * M * (1 + alpha0) * sp.sqrt(b / (1 + b)) * B, "c5", latex=r"\nu_5^*")
+    nu6 = define("nu6", -pre2 * M**2 / M0 * (1 + alpha0) * (b / (1 + b)) ** sp.Rational(3, 2) * (C + (d + 2) * (1 + b) * Dc), "c6", latex=r"\nu_6^*")
+
+    # --- Delta_theta0, Delta_phi0 from d1-d2 by l'Hopital (derived, not typed)
+    z, z0 = real("_zeta"), real("_zeta0")
+    Z0 = sp.Function("Z0")
+    L, L0 = pos("_lam"), pos("_lam0")
+    Omega = 2 * L * th ** -half * (1 / th - 1) - z  # d2
+    Omega0 = 2 * L0 * th ** -half * (1 / th - t0) - t0 * Z0(t0)  # d2
+    back = {Z0(t0): zeta0, L: lam_, L0: lam0, z: zeta}
+    dth = steady.delta_theta(Omega, Omega0, th, t0)
+    # tau0 d zeta0/d tau0 = -beta d zeta0/d beta
+    dth = dth.subs(sp.Derivative(Z0(t0), t0), -beta_dzeta0 / t0).xreplace(back)
+    Dth = define("Delta_theta0", sp.factor(dth), "d4", latex=r"\Delta_{\theta,0}")
+
+    def dphi(e):  # phi d/dphi at fixed theta, tau0: phi enters through lambda, lambda0, chi, chi0
+        e = e.subs(Z0(t0), z0)
+        return (sp.diff(e, L) * L * phi_dlnlam + sp.diff(e, L0) * L0 * phi_dlnlam0
+                + sp.diff(e, z) * z * phi_dlnchi + sp.diff(e, z0) * z0 * phi_dlnchi0)
+
+    dph = steady.delta_phi(Omega, Omega0, th, t0, dphi, Dth)
+    dph = dph.subs(sp.Derivative(Z0(t0), t0), -beta_dzeta0 / t0).xreplace({**back, z0: zeta0})
+    phiDph = define("phi_Delta_phi0", sp.factor(dph), "d5", latex=r"\phi\Delta_{\phi,0}")
+
+    # --- host Sonine coefficients (Appendix A, inputs from GGG19a)
+    nuk = define("nu_kappa", 8 / (sp.sqrt(2) * (d + 2)) * pi ** ((d - 1) / 2) / sp.gamma(d / 2)
+                 * (1 + alpha) / d * chi * ((d - 1) / 2 + sp.Rational(3, 16) * (d + 8) * (1 - alpha)), "a7",
+                 latex=r"\nu_\kappa^*")
+    a_star = define("a_star", (1 + 3 * 2 ** (d - 3) / (d + 2) * chi * ph * (1 + alpha) ** 2 * (2 * alpha - 1))
+                    / (nuk + gamma - sp.Rational(3, 2) * zeta), "a5", latex="a^*")
+    Phi = define("Phi_n", zeta * (1 + phi_dlnchi) - 2 * (1 / th - 1) * gamma * phi_dlnR,
+                 latex=r"\Phi")  # n d zeta/dn - 2 n gamma (1/theta-1) d ln gamma/dn, reduced (3.8)
+    c_star = define("c_star", (a_star * Phi + 3 * 2 ** (d - 2) / (d + 2) * chi * ph * (1 + alpha)
+                               * (1 + phi_dlnchi / 2) * alpha * (alpha - 1)) / (nuk + 3 * gamma), "a6", latex="c^*")
+
+    # --- Sonine matrices (b15, b18.1, b23; the D system shares the D0 matrix)
+    L11 = define("L11", nu1 + gamma0, latex=r"\Lambda_{11}")
+    L12 = define("L12", t0**2 * nu2, latex=r"\Lambda_{12}")
+    L21 = define("L21", (nu5 + 2 * gamma0 * (1 - 1 / (th * t0))) / t0**2, "b15", latex=r"\Lambda_{21}")
+    L22 = define("L22", nu4 + 3 * gamma0, latex=r"\Lambda_{22}")
+    shiftT = define("shift_T", 2 * gamma / th + zeta / 2, latex=r"s_T")  # -(2 gamma/theta + zeta/2) A0 of 3.6
+    tracer = sp.Matrix([[L11, L12], [L21, L22]])
+    thermal = tracer - shiftT * sp.eye(2)
+
+    # --- source terms (b16, b17 with b14 and the tau0(theta) term)
+    X1 = define("X1", t0 + th * Dth - mu * pstar + half * (1 + omega) ** d * M0 * chi0 * ph * (1 + alpha0), "b16",
+                latex="X_1^*")
+    K14 = (1 + omega) ** d * chi0 * ph * (1 + alpha0) * (
+        M * t0 / M0 * ((d + 2) * (M0**2 - 1) + (2 * d - 5 - 9 * alpha0) * M0 * M + (d - 1 + 3 * alpha0 + 6 * alpha0**2) * M**2)
+        + 6 * M**2 * (1 + alpha0) ** 2)  # b14 / (d/4 n0 M0 T^2/m)
+    X2 = define("X2", (t0 + th * Dth) / t0**2 + mu * M0 / (2 * (d + 2) * t0**3) * K14, "b17", latex="X_2^*")
+
+    host = {S["a_star"]: 2, S["c_star"]: 2}
+    sysT = SonineSystem(thermal, sp.Matrix([X1 - t0**2 * nu3 * a_star, X2 - nu6 * a_star]), host)
+    sys0 = SonineSystem(tracer, sp.Matrix([t0, 0]), host)
+    sysU = SonineSystem(tracer, sp.Matrix([gamma0 - gamma, 0]), host)
+
+    out = {}
+    DT1 = define("DT_1", sysT.truncation(1)[0], "4.11", latex=r"D^{T*}[1]")
+    DT2, a02 = sysT.truncation(2)
+    DT2 = define("DT_2", DT2, "b18", latex=r"D^{T*}[2]")
+    a02 = define("a0_2", a02, "b22.3", latex=r"a_0^*[2]")
+    D01 = define("D0_1", sys0.truncation(1)[0], "4.12", latex=r"D_0^*[1]")
+    D02 = define("D0_2", sys0.truncation(2)[0], "b20", latex=r"D_0^*[2]")
+    DU1 = define("DU_1", sysU.truncation(1)[0], "4.14", latex=r"D_U^*[1]")
+    DU2 = define("DU_2", sysU.truncation(2)[0], "b25", latex=r"D_U^*[2]")
+
+    def Y1(DT):  # b22.1 (b21 at first order)
+        return Phi * DT + phiDph - mu * dpstar + half * M0 * (1 + alpha0) * (1 + beta) / beta * phi_dmu0
+
+    poly = ((d + 8) * M0**2 + (7 + 2 * d - 9 * alpha0) * M0 * M + (2 + d + 3 * alpha0**2 - 3 * alpha0) * M**2) * b \
+        + 3 * M**2 * (1 + alpha0) ** 2 * b**3 \
+        + ((d + 2) * M0**2 + (2 * d - 5 - 9 * alpha0) * M0 * M + (d - 1 + 3 * alpha0 + 6 * alpha0**2) * M**2) * b**2 \
+        - (d + 2) * b * (1 + b)
+    Y1_1 = define("Y1_1", Y1(DT1), "b21", latex=r"Y_1^*[1]")
+    Y1_2 = define("Y1_2", Y1(DT2), "b22.1", latex=r"Y_1^*[2]")
+    Y2_2 = define("Y2_2", Phi * a02 + phiDph / t0**2 + M**2 / M0 * (1 + alpha0) * phi_dmu0 / (2 * (d + 2)) * poly,
+                  "b22.2", latex=r"Y_2^*[2]")
+    sysD1 = SonineSystem(tracer, sp.Matrix([Y1_1 - t0**2 * nu3 * c_star, 0]), host)
+    sysD2 = SonineSystem(tracer, sp.Matrix([Y1_2 - t0**2 * nu3 * c_star, Y2_2 - nu6 * c_star]), host)
+    D1 = define("D_1", sysD1.truncation(1)[0], "4.13", latex=r"D^*[1]")
+    D2 = define("D_2", sysD2.truncation(2)[0], "b22", latex=r"D^*[2]")
+
+    for k in ("theta", "tau0", "gamma", "gamma0", "zeta", "zeta0"):
+        out[k] = {"tau0": t0}.get(k, S.get(k))
+    for i in range(1, 7):
+        out[f"nu{i}"] = S[f"nu{i}"]
+    out.update({"D0_1": D01, "D0_2": D02, "D_1": D1, "D_2": D2, "DT_1": DT1, "DT_2": DT2, "DU_1": DU1, "DU_2": DU2})
+    return SimpleNamespace(steps=steps, outputs=out, symbols=S, systems={"DT": sysT, "D0": sys0, "DU": sysU})
+
+
+GENERAL_DOC = """Tracer diffusion coefficients of a moderately dense granular suspension, d = 3.
+
+First (``*_1``) and second (``*_2``) Sonine approximations of the reduced coefficients
+D0*, D*, D^T*, D_U* (4.8-4.9), with the steady state theta = T/T_ex (2.18), tau0 = T0/T
+(2.29), gamma* = lambda theta^(-1/2), gamma0* = lambda0 theta^(-1/2), zeta* (2.17),
+zeta0* (2.27) and the collision frequencies nu1*..nu6* (Appendix C).  Closures 5.1-5.3,
+2.10, 2.21-2.22.  Paper: ../shared/paper/000_2d0c5526e7e48afd.txt; corrections of its
+misprints: docs/errata.md."""
+
+DILUTE_DOC = """Dilute limit (phi -> 0 at fixed lambda) of the tracer diffusion coefficients, d = 3.
+
+Same outputs as the general scene.  Input ``lam`` is lambda of 2.20; then
+gamma* = lam theta^(-1/2) and gamma0* = (omega/mu) lam theta^(-1/2) (3.10b with
+R0/R -> 1), chi = chi0 = 1, p* = 1.  Terms proportional to phi vanish except
+phi*Delta_phi0, which stays finite because phi dln(lambda)/dphi -> -1."""
+
+
+def general_scene() -> Scene:
+    ns = build(general_closure())
+    inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
+    return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs)
+
+
+def dilute_scene() -> Scene:
+    ns = build(dilute_closure())
+    inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "lam")]
+    return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs)

@@ -1,0 +1,1 @@
+"""Generated evaluators (see derivations/build.py). Import only numpy."""

@@ -1,0 +1,689 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen) from the scene "tracer_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Tracer diffusion coefficients of a moderately dense granular suspension, d = 3.
+
+First (``*_1``) and second (``*_2``) Sonine approximations of the reduced coefficients
+D0*, D*, D^T*, D_U* (4.8-4.9), with the steady state theta = T/T_ex (2.18), tau0 = T0/T
+(2.29), gamma* = lambda theta^(-1/2), gamma0* = lambda0 theta^(-1/2), zeta* (2.17),
+zeta0* (2.27) and the collision frequencies nu1*..nu6* (Appendix C).  Closures 5.1-5.3,
+2.10, 2.21-2.22.  Paper: ../shared/paper/000_2d0c5526e7e48afd.txt; corrections of its
+misprints: docs/errata.md.
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+* ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'tracer_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 13426  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = x[bad].flat[0] if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f'); stops when every step is at rounding level."""
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = f / fp
+        x = x - step
+        if not (numpy.abs(step) > 4.0 * _EPS * numpy.abs(x)).any():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega, alpha, alpha0, phi, tex):
+    """All outputs of the scene 'tracer_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'tex': tex})
+    mu = _args['mu']
+    omega = _args['omega']
+    alpha = _args['alpha']
+    alpha0 = _args['alpha0']
+    phi = _args['phi']
+    tex = _args['tex']
+    _c0_0 = (mu + 1)**(-1.0)
+    M = _c0_0
+    M0 = _c0_0*mu
+    _c0_1 = 1 - 1/2*phi
+    _c0_2 = 1 - phi
+    _c0_3 = _c0_2**3
+    _c0_4 = _c0_3**(-1.0)
+    _c0_5 = _c0_1*_c0_4
+    chi = _c0_5  # 5.1
+    _c0_6 = _c0_2**(-1.0)
+    _c0_7 = omega + 1
+    _c0_8 = _c0_2**(-2.0)
+    _c0_9 = 3*phi
+    _c0_10 = _c0_9*omega
+    _c0_11 = _c0_10*_c0_8
+    _c0_12 = phi**2
+    _c0_13 = omega**2
+    _c0_14 = _c0_12*_c0_13
+    chi0 = _c0_11/_c0_7 + 2*_c0_14*_c0_4/_c0_7**2 + _c0_6  # 5.2
+    _c0_15 = numpy.sqrt(2)
+    _c0_16 = 10*phi
+    _c0_17 = _c0_16*_c0_6
+    _c0_18 = numpy.sqrt(phi)
+    _c0_19 = (3/2)*_c0_18
+    _c0_20 = _c0_19 + 1
+    _c0_21 = _c0_17 + _c0_20*_c0_3
+    lambda_ = (1/12)*numpy.pi*_c0_15*_c0_21/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_22 = phi**3
+    _c0_23 = -1137/125*_c0_12 + (5669/500)*_c0_22 + (133/50)*phi
+    lambda0 = lambda_*omega*((_c0_21 - 1)*(_c0_13*_c0_23 + omega*(1 - _c0_23)) + 1)/(_c0_21*mu)  # 3.10b
+    _c0_24 = 2 - phi
+    _c0_25 = _c0_6*_c0_9
+    phi_dlnchi = _c0_25 - phi/_c0_24
+    _c0_27 = 2*phi
+    _c0_28 = _c0_12*omega
+    _c0_29 = _c0_12 - _c0_27
+    _c0_30 = (-_c0_27*omega + _c0_28 + _c0_29 + _c0_7)**(-1.0)
+    _c0_31 = 6*_c0_28
+    _c0_32 = 6*phi
+    _c0_33 = 2*omega
+    _c0_34 = _c0_13*_c0_9
+    _c0_35 = _c0_13*_c0_22
+    _c0_36 = (3*_c0_12*_c0_13 + 6*_c0_12*omega + 3*_c0_12 + _c0_13 - _c0_22*_c0_33 - _c0_22 - _c0_32*omega - _c0_34 - _c0_35 - _c0_9 + 2*omega + 1)**(-1.0)
+    _c0_37 = _c0_35*_c0_36
+    _c0_38 = phi**4
+    _c0_39 = _c0_13*_c0_38
+    _c0_40 = 2*_c0_36
+    _c0_42 = _c0_10*_c0_30 + _c0_14*_c0_40 + _c0_6
+    _c0_26 = _c0_12*_c0_6
+    _c0_41 = 3*_c0_22
+    _c0_43 = _c0_26 - _c0_27*_c0_6 - _c0_30*_c0_31 + _c0_30*_c0_41*omega - 4*_c0_37 + _c0_39*_c0_40 + _c0_42
+    _c0_44 = _c0_6*omega
+    _c0_45 = _c0_26*omega
+    _c0_46 = 6*_c0_12
+    _c0_47 = _c0_13*_c0_30
+    _c0_48 = 4*_c0_22
+    _c0_49 = omega**3
+    _c0_50 = _c0_36*_c0_49
+    _c0_51 = _c0_40*_c0_49
+    _c0_52 = 3*_c0_30
+    _c0_53 = _c0_22*_c0_44
+    _c0_54 = phi**5
+    _c0_55 = 6*_c0_22
+    _c0_56 = 9*_c0_30
+    _c0_57 = _c0_22*_c0_6
+    _c0_58 = _c0_13*_c0_54
+    _c0_59 = _c0_38*omega
+    _c0_60 = -2*_c0_12*_c0_13*_c0_36 - 3*_c0_12*_c0_6 - 6*_c0_13*_c0_36*_c0_38 - 9*_c0_22*_c0_30*omega + _c0_25 + _c0_28*_c0_56 - 3*_c0_30*omega*phi + 6*_c0_37 + _c0_40*_c0_58 + _c0_52*_c0_59 + _c0_57 - _c0_6
+    _c0_61 = _c0_35*_c0_6
+    _c0_62 = omega**4
+    _c0_63 = _c0_40*_c0_62
+    _c0_64 = _c0_13*_c0_6
+    _c0_65 = _c0_38*_c0_49
+    _c0_66 = 4*_c0_50
+    _c0_67 = _c0_36*_c0_62
+    _c0_68 = 18*_c0_30
+    _c0_69 = _c0_38*_c0_6
+    _c0_70 = 4*phi
+    _c0_71 = 6*_c0_26
+    _c0_72 = 24*_c0_30
+    _c0_73 = 16*_c0_50
+    _c0_74 = 12*_c0_30
+    _c0_75 = 12*_c0_12
+    _c0_76 = _c0_30*_c0_49
+    _c0_77 = _c0_44*phi
+    _c0_78 = 8*_c0_67
+    _c0_79 = phi**6
+    _c0_80 = _c0_13*_c0_79
+    _c0_81 = _c0_54*omega
+    _c0_82 = _c0_22*omega
+    phi_dlnchi0 = _c0_10/(_c0_12*_c0_51 - _c0_27*_c0_44 + _c0_30*_c0_34 + _c0_35*_c0_52 + _c0_38*_c0_51 + _c0_43 + _c0_44 + _c0_45 - _c0_46*_c0_47 - _c0_48*_c0_50) + 4*_c0_14/(3*_c0_12*_c0_13*_c0_6 + 4*_c0_12*_c0_36*_c0_49 + 2*_c0_12*_c0_36*_c0_62 - _c0_12*_c0_49*_c0_56 + 6*_c0_12*_c0_6*omega + 18*_c0_13*_c0_22*_c0_30 + 6*_c0_13*_c0_30*phi + _c0_13*_c0_6 - _c0_14*_c0_68 + 9*_c0_22*_c0_30*_c0_49 - 12*_c0_22*_c0_50 - 6*_c0_30*_c0_39 + 3*_c0_30*_c0_49*phi - _c0_32*_c0_44 - _c0_33*_c0_57 + 12*_c0_36*_c0_38*_c0_49 + 6*_c0_36*_c0_38*_c0_62 - _c0_52*_c0_65 - _c0_54*_c0_63 - _c0_54*_c0_66 - _c0_55*_c0_67 + 2*_c0_6*omega - _c0_60 - _c0_61 - _c0_64*_c0_9) + _c0_31/(2*_c0_12*_c0_36*_c0_49 + 3*_c0_12*_c0_6*omega + 9*_c0_13*_c0_22*_c0_30 + 3*_c0_13*_c0_30*phi - _c0_14*_c0_56 + 6*_c0_36*_c0_38*_c0_49 - _c0_39*_c0_52 - _c0_44*_c0_9 - _c0_50*_c0_55 - _c0_51*_c0_54 - _c0_53 + _c0_6*omega - _c0_60) + 6*_c0_35/(_c0_12*_c0_63 + _c0_12*_c0_66 + _c0_13*_c0_71 - _c0_14*_c0_72 + _c0_22*_c0_49*_c0_68 - _c0_22*_c0_73 - _c0_22*_c0_78 - _c0_28*_c0_74 + 36*_c0_30*_c0_35 + 6*_c0_30*_c0_58 + _c0_32*_c0_47 + _c0_33*_c0_6 + _c0_33*_c0_69 + 12*_c0_36*_c0_39 - 8*_c0_36*_c0_58 - 8*_c0_37 + 24*_c0_38*_c0_50 + _c0_38*_c0_64 + 12*_c0_38*_c0_67 - _c0_39*_c0_72 + _c0_40*_c0_80 + _c0_42 + 12*_c0_45 + _c0_49*_c0_52*_c0_54 + _c0_52*_c0_81 - 8*_c0_53 - _c0_54*_c0_73 - _c0_54*_c0_78 - 4*_c0_57 - _c0_59*_c0_74 - _c0_6*_c0_70 - 4*_c0_61 + _c0_63*_c0_79 - _c0_64*_c0_70 + _c0_64 - _c0_65*_c0_74 + _c0_66*_c0_79 + _c0_68*_c0_82 + _c0_69 + _c0_71 - _c0_75*_c0_76 + _c0_76*_c0_9 - 8*_c0_77) + phi/_c0_43
+    _c0_86 = phi**(5/2)
+    _c0_83 = 3*_c0_12
+    _c0_84 = phi**(3/2)
+    _c0_85 = phi**(7/2)
+    _c0_87 = _c0_17 + _c0_20
+    _c0_88 = (-_c0_22 + _c0_83 - 9/2*_c0_84 - 3/2*_c0_85 + (9/2)*_c0_86 + _c0_87 - _c0_9)**(-1.0)
+    _c0_89 = _c0_88*_c0_9
+    _c0_90 = 12*phi
+    _c0_91 = 6*_c0_18
+    _c0_92 = 40*phi
+    _c0_93 = -_c0_48 - 6*_c0_85
+    _c0_94 = (_c0_6*_c0_92 + _c0_75 - 18*_c0_84 + 18*_c0_86 - _c0_90 + _c0_91 + _c0_93 + 4)**(-1.0)
+    _c0_95 = 3*_c0_18
+    _c0_96 = 27*_c0_84*_c0_94
+    _c0_97 = _c0_41*_c0_88
+    _c0_98 = 21*_c0_85*_c0_94
+    _c0_99 = phi**(9/2)
+    _c0_100 = (-10*_c0_26 + _c0_38 + _c0_46 - _c0_70 - 6*_c0_84 + 9*_c0_86 + _c0_87 + _c0_93 + (3/2)*_c0_99)**(-1.0)
+    _c0_104 = 10*_c0_12
+    _c0_101 = 10*_c0_22
+    _c0_102 = 5*phi
+    _c0_103 = -_c0_102
+    _c0_105 = phi**(11/2)
+    _c0_106 = (-_c0_101 + _c0_103 + _c0_104 - 3/2*_c0_105 - 20*_c0_26 + 5*_c0_38 - _c0_54 + 10*_c0_57 - 15/2*_c0_84 - 15*_c0_85 + 15*_c0_86 + _c0_87 + (15/2)*_c0_99)**(-1.0)
+    phi_dlnR = _c0_100*_c0_16 + _c0_104*_c0_106 + _c0_46*_c0_88 + 45*_c0_86*_c0_94 - _c0_89 + _c0_94*_c0_95 - _c0_96 - _c0_97 - _c0_98
+    phi_dlnlam = 10*_c0_100*phi + 10*_c0_106*_c0_12 + 6*_c0_12*_c0_88 + 3*_c0_18*_c0_94 + 45*_c0_86*_c0_94 - _c0_89 - _c0_96 - _c0_97 - _c0_98 - 1
+    _c0_107 = _c0_13*_c0_99
+    _c0_108 = _c0_85*omega
+    _c0_109 = phi**(13/2)
+    _c0_110 = (17007/1000)*_c0_109
+    _c0_111 = _c0_105*omega
+    _c0_112 = _c0_13*_c0_86
+    _c0_113 = (5669/500)*_c0_79
+    _c0_114 = _c0_84*omega
+    _c0_115 = _c0_105*_c0_13
+    _c0_116 = _c0_86*omega
+    _c0_117 = _c0_13*_c0_85
+    _c0_118 = _c0_99*omega
+    _c0_119 = _c0_13*_c0_84
+    _c0_120 = 50*phi
+    _c0_121 = (50 - _c0_120)**(-1.0)
+    _c0_122 = 5669*_c0_121
+    _c0_123 = 25*phi
+    _c0_124 = (25 - _c0_123)**(-1.0)
+    _c0_125 = 2274*_c0_124
+    _c0_126 = (5 - _c0_102)**(-1.0)
+    _c0_127 = 133*_c0_126
+    _c0_128 = -_c0_10 + (399/100)*_c0_119 + _c0_122*_c0_39 - _c0_122*_c0_59 - _c0_125*_c0_35 + _c0_125*_c0_82 + _c0_127*_c0_14 - _c0_127*_c0_28 - 399/50*_c0_14 + _c0_16*_c0_44 + _c0_19*omega + 1
+    _c0_129 = (5669/125)*_c0_79
+    _c0_130 = (17007/250)*_c0_109
+    _c0_131 = 532*_c0_126
+    _c0_132 = 9096*_c0_124
+    _c0_133 = 22676*_c0_121
+    _c0_134 = omega*phi
+    _c0_135 = _c0_18*omega
+    _c0_136 = (63962/5)*_c0_38
+    _c0_137 = (95943/5)*_c0_99
+    _c0_138 = 8622*_c0_54
+    _c0_139 = 12933*_c0_105
+    _c0_140 = (11338/5)*_c0_79
+    _c0_141 = (17007/5)*_c0_109
+    _c0_142 = 26600*_c0_126
+    _c0_143 = 454800*_c0_124
+    _c0_144 = 1133800*_c0_121
+    _c0_145 = (-71409/5*_c0_108 - 25614/5*_c0_112 - 1698*_c0_114 + (30114/5)*_c0_116 + (69909/5)*_c0_117 + 798*_c0_119 - _c0_13*_c0_136 - _c0_13*_c0_137 + _c0_13*_c0_138 + _c0_13*_c0_139 - _c0_13*_c0_140 - _c0_13*_c0_141 - 600*_c0_134 + 300*_c0_135 + _c0_136*omega + _c0_137*omega - _c0_138*omega - _c0_139*omega + _c0_14*_c0_142 - 1596*_c0_14 + _c0_140*omega + _c0_141*omega - _c0_142*_c0_28 - _c0_143*_c0_35 + _c0_143*_c0_82 + _c0_144*_c0_39 - _c0_144*_c0_59 + 2196*_c0_28 + (35268/5)*_c0_35 + 2000*_c0_77 - 36268/5*_c0_82 + 200)**(-1.0)
+    _c0_146 = (17007/40)*_c0_109
+    _c0_147 = (5669/20)*_c0_79
+    _c0_148 = 141725*_c0_121
+    _c0_149 = 56850*_c0_124
+    _c0_150 = 3325*_c0_126
+    _c0_151 = (399/4)*_c0_119 - 75*_c0_134 + (75/2)*_c0_135 + _c0_14*_c0_150 - 399/2*_c0_14 + _c0_148*_c0_39 - _c0_148*_c0_59 - _c0_149*_c0_35 + _c0_149*_c0_82 - _c0_150*_c0_28 + 250*_c0_77 + 25
+    _c0_152 = (-95943/40*_c0_107 - 71409/40*_c0_108 - 12933/8*_c0_111 - 12807/20*_c0_112 - 849/4*_c0_114 + (12933/8)*_c0_115 + (15057/20)*_c0_116 + (69909/40)*_c0_117 + (95943/40)*_c0_118 - _c0_13*_c0_146 - _c0_13*_c0_147 + _c0_146*omega + _c0_147*omega + _c0_151 + (549/2)*_c0_28 + (8817/10)*_c0_35 - 31981/20*_c0_39 + (4311/4)*_c0_58 + (31981/20)*_c0_59 - 4311/4*_c0_81 - 9067/10*_c0_82)**(-1.0)
+    _c0_153 = (31981/2)*_c0_38
+    _c0_154 = (95943/4)*_c0_99
+    _c0_155 = (21555/2)*_c0_54
+    _c0_156 = (64665/4)*_c0_105
+    _c0_157 = (5669/2)*_c0_79
+    _c0_158 = (17007/4)*_c0_109
+    _c0_159 = 33250*_c0_126
+    _c0_160 = 568500*_c0_124
+    _c0_161 = 1417250*_c0_121
+    _c0_162 = (-71409/4*_c0_108 - 12807/2*_c0_112 - 4245/2*_c0_114 + (15057/2)*_c0_116 + (69909/4)*_c0_117 + (1995/2)*_c0_119 - _c0_13*_c0_153 - _c0_13*_c0_154 + _c0_13*_c0_155 + _c0_13*_c0_156 - _c0_13*_c0_157 - _c0_13*_c0_158 - 750*_c0_134 + 375*_c0_135 + _c0_14*_c0_159 - 1995*_c0_14 + _c0_153*omega + _c0_154*omega - _c0_155*omega - _c0_156*omega + _c0_157*omega + _c0_158*omega - _c0_159*_c0_28 - _c0_160*_c0_35 + _c0_160*_c0_82 + _c0_161*_c0_39 - _c0_161*_c0_59 + 2745*_c0_28 + 8817*_c0_35 + 2500*_c0_77 - 9067*_c0_82 + 250)**(-1.0)
+    _c0_163 = 127924*_c0_38
+    _c0_164 = 191886*_c0_99
+    _c0_165 = 86220*_c0_54
+    _c0_166 = 129330*_c0_105
+    _c0_167 = 22676*_c0_79
+    _c0_168 = 34014*_c0_109
+    _c0_169 = 266000*_c0_126
+    _c0_170 = 4548000*_c0_124
+    _c0_171 = 11338000*_c0_121
+    _c0_172 = (-142818*_c0_108 - 51228*_c0_112 - 16980*_c0_114 + 60228*_c0_116 + 139818*_c0_117 + 7980*_c0_119 - _c0_13*_c0_163 - _c0_13*_c0_164 + _c0_13*_c0_165 + _c0_13*_c0_166 - _c0_13*_c0_167 - _c0_13*_c0_168 - 6000*_c0_134 + 3000*_c0_135 + _c0_14*_c0_169 - 15960*_c0_14 + _c0_163*omega + _c0_164*omega - _c0_165*omega - _c0_166*omega + _c0_167*omega + _c0_168*omega - _c0_169*_c0_28 - _c0_170*_c0_35 + _c0_170*_c0_82 + _c0_171*_c0_39 - _c0_171*_c0_59 + 21960*_c0_28 + 70536*_c0_35 + 20000*_c0_77 - 72536*_c0_82 + 2000)**(-1.0)
+    _c0_173 = (31981/4)*_c0_38
+    _c0_174 = (95943/8)*_c0_99
+    _c0_175 = (21555/4)*_c0_54
+    _c0_176 = (64665/8)*_c0_105
+    _c0_177 = (5669/4)*_c0_79
+    _c0_178 = (17007/8)*_c0_109
+    _c0_179 = 16625*_c0_126
+    _c0_180 = 284250*_c0_124
+    _c0_181 = 708625*_c0_121
+    _c0_182 = 31981/(-71409/8*_c0_108 - 12807/4*_c0_112 - 4245/4*_c0_114 + (15057/4)*_c0_116 + (69909/8)*_c0_117 + (1995/4)*_c0_119 - _c0_13*_c0_173 - _c0_13*_c0_174 + _c0_13*_c0_175 + _c0_13*_c0_176 - _c0_13*_c0_177 - _c0_13*_c0_178 - 375*_c0_134 + (375/2)*_c0_135 + _c0_14*_c0_179 - 1995/2*_c0_14 + _c0_173*omega + _c0_174*omega - _c0_175*omega - _c0_176*omega + _c0_177*omega + _c0_178*omega - _c0_179*_c0_28 - _c0_180*_c0_35 + _c0_180*_c0_82 + _c0_181*_c0_39 - _c0_181*_c0_59 + (2745/2)*_c0_28 + (8817/2)*_c0_35 + 1250*_c0_77 - 9067/2*_c0_82 + 125)
+    _c0_183 = 863487*_c0_172
+    _c0_184 = (5669/25)*_c0_79
+    _c0_185 = (17007/50)*_c0_109
+    _c0_186 = 2660*_c0_126
+    _c0_187 = 45480*_c0_124
+    _c0_188 = 113380*_c0_121
+    _c0_189 = 4311/(-95943/50*_c0_107 - 71409/50*_c0_108 - 12933/10*_c0_111 - 12807/25*_c0_112 - 849/5*_c0_114 + (12933/10)*_c0_115 + (15057/25)*_c0_116 + (69909/50)*_c0_117 + (95943/50)*_c0_118 + (399/5)*_c0_119 - _c0_13*_c0_184 - _c0_13*_c0_185 - 60*_c0_134 + 30*_c0_135 + _c0_14*_c0_186 - 798/5*_c0_14 + _c0_184*omega + _c0_185*omega - _c0_186*_c0_28 - _c0_187*_c0_35 + _c0_187*_c0_82 + _c0_188*_c0_39 - _c0_188*_c0_59 + (1098/5)*_c0_28 + (17634/25)*_c0_35 - 31981/25*_c0_39 + (4311/5)*_c0_58 + (31981/25)*_c0_59 + 200*_c0_77 - 4311/5*_c0_81 - 18134/25*_c0_82 + 20)
+    _c0_190 = (127924/5)*_c0_38
+    _c0_191 = (191886/5)*_c0_99
+    _c0_192 = 17244*_c0_54
+    _c0_193 = 25866*_c0_105
+    _c0_194 = (22676/5)*_c0_79
+    _c0_195 = (34014/5)*_c0_109
+    _c0_196 = 53200*_c0_126
+    _c0_197 = 909600*_c0_124
+    _c0_198 = 2267600*_c0_121
+    _c0_199 = 142263/(-142818/5*_c0_108 - 51228/5*_c0_112 - 3396*_c0_114 + (60228/5)*_c0_116 + (139818/5)*_c0_117 + 1596*_c0_119 - _c0_13*_c0_190 - _c0_13*_c0_191 + _c0_13*_c0_192 + _c0_13*_c0_193 - _c0_13*_c0_194 - _c0_13*_c0_195 - 1200*_c0_134 + 600*_c0_135 + _c0_14*_c0_196 - 3192*_c0_14 + _c0_190*omega + _c0_191*omega - _c0_192*omega - _c0_193*omega + _c0_194*omega + _c0_195*omega - _c0_196*_c0_28 - _c0_197*_c0_35 + _c0_197*_c0_82 + _c0_198*_c0_39 - _c0_198*_c0_59 + 4392*_c0_28 + (70536/5)*_c0_35 + 4000*_c0_77 - 72536/5*_c0_82 + 400)
+    _c0_200 = 17007*_c0_162
+    _c0_201 = _c0_79*omega
+    _c0_202 = 221091*_c0_109*_c0_172
+    _c0_203 = 399*_c0_14
+    _c0_204 = phi**(15/2)
+    _c0_205 = (17007/1000)*_c0_204
+    _c0_206 = (10209/125)*_c0_109
+    _c0_207 = (6806/125)*_c0_79
+    _c0_208 = phi**7
+    _c0_209 = (5669/500)*_c0_208
+    _c0_210 = 133*_c0_82
+    _c0_211 = 2274*_c0_39
+    _c0_212 = 5669*_c0_81
+    _c0_213 = (17007/200)*_c0_204
+    _c0_214 = (10209/25)*_c0_109
+    _c0_215 = (6806/25)*_c0_79
+    _c0_216 = (5669/100)*_c0_208
+    _c0_217 = 28345*_c0_121
+    _c0_218 = 11370*_c0_124
+    _c0_219 = 665*_c0_126
+    _c0_220 = (399/20)*_c0_119 + _c0_120*_c0_44 - 15*_c0_134 + (15/2)*_c0_135 + _c0_14*_c0_219 - 399/10*_c0_14 + _c0_217*_c0_39 - _c0_217*_c0_59 - _c0_218*_c0_35 + _c0_218*_c0_82 - _c0_219*_c0_28 + 5
+    _c0_221 = 266/(_c0_103 - 41463/50*_c0_107 - 101523/200*_c0_108 - 20076/25*_c0_111 - 7401/50*_c0_112 - 999/20*_c0_114 + (20076/25)*_c0_115 + (9651/50)*_c0_116 + (95523/200)*_c0_117 + (20919/25)*_c0_118 + _c0_13*_c0_213 - _c0_13*_c0_214 - _c0_13*_c0_215 + _c0_13*_c0_216 - _c0_213*omega + _c0_214*omega + _c0_215*omega - _c0_216*omega - _c0_217*_c0_58 + _c0_217*_c0_81 + _c0_218*_c0_39 - _c0_218*_c0_59 - _c0_219*_c0_35 + _c0_219*_c0_82 + _c0_220 + (699/10)*_c0_28 + (5406/25)*_c0_35 - 9923/20*_c0_39 - 50*_c0_45 + (13384/25)*_c0_58 + (10023/20)*_c0_59 - 13384/25*_c0_81 - 5906/25*_c0_82)
+    _c0_222 = (20076/5)*_c0_105
+    _c0_223 = (17007/40)*_c0_204
+    _c0_224 = (13384/5)*_c0_54
+    _c0_225 = (10209/5)*_c0_109
+    _c0_226 = (6806/5)*_c0_79
+    _c0_227 = (5669/20)*_c0_208
+    _c0_228 = (-41463/10*_c0_107 - 101523/40*_c0_108 - 7401/10*_c0_112 - 999/4*_c0_114 + (9651/10)*_c0_116 + (95523/40)*_c0_117 + (20919/5)*_c0_118 - _c0_123 + _c0_13*_c0_222 + _c0_13*_c0_223 + _c0_13*_c0_224 - _c0_13*_c0_225 - _c0_13*_c0_226 + _c0_13*_c0_227 - _c0_148*_c0_58 + _c0_148*_c0_81 + _c0_149*_c0_39 - _c0_149*_c0_59 - _c0_150*_c0_35 + _c0_150*_c0_82 + _c0_151 - _c0_222*omega - _c0_223*omega - _c0_224*omega + _c0_225*omega + _c0_226*omega - _c0_227*omega + (699/2)*_c0_28 + (5406/5)*_c0_35 - 9923/4*_c0_39 - 250*_c0_45 + (10023/4)*_c0_59 - 5906/5*_c0_82)**(-1.0)
+    _c0_229 = 6822*_c0_228
+    _c0_230 = 11338*_c0_228
+    _c0_231 = (98679/1000)*_c0_204
+    _c0_232 = (32893/500)*_c0_208
+    _c0_233 = phi**(17/2)
+    _c0_234 = (17007/1000)*_c0_233
+    _c0_235 = (6057/25)*_c0_109
+    _c0_236 = phi**8
+    _c0_237 = (5669/500)*_c0_236
+    _c0_238 = (4038/25)*_c0_79
+    _c0_239 = 11338*_c0_121
+    _c0_240 = 4548*_c0_124
+    _c0_241 = 266*_c0_126
+    _c0_242 = (98679/200)*_c0_204
+    _c0_243 = (32893/100)*_c0_208
+    _c0_244 = (17007/200)*_c0_233
+    _c0_245 = (6057/5)*_c0_109
+    _c0_246 = (5669/100)*_c0_236
+    _c0_247 = (4038/5)*_c0_79
+    _c0_248 = 56690*_c0_121
+    _c0_249 = 22740*_c0_124
+    _c0_250 = 1330*_c0_126
+    _c0_251 = (-10455/8*_c0_107 - 140127/200*_c0_108 - 8199/5*_c0_111 - 16797/100*_c0_112 - 1149/20*_c0_114 + (16323/10)*_c0_115 + (24297/100)*_c0_116 + (125127/200)*_c0_117 + (10755/8)*_c0_118 + 5*_c0_12 + _c0_13*_c0_242 + _c0_13*_c0_243 - _c0_13*_c0_244 - _c0_13*_c0_245 - _c0_13*_c0_246 - _c0_13*_c0_247 - _c0_16 - _c0_201*_c0_217 + _c0_217*_c0_80 - _c0_218*_c0_58 + _c0_218*_c0_81 + _c0_219*_c0_39 - _c0_219*_c0_59 + _c0_220 - _c0_242*omega - _c0_243*omega + _c0_244*omega + _c0_245*omega + _c0_246*omega + _c0_247*omega - _c0_248*_c0_58 + _c0_248*_c0_81 + _c0_249*_c0_39 - _c0_249*_c0_59 - _c0_250*_c0_35 + _c0_250*_c0_82 + (849/10)*_c0_28 + (12807/50)*_c0_35 - 71239/100*_c0_39 - 100*_c0_45 + 50*_c0_53 + (103151/100)*_c0_58 + (73739/100)*_c0_59 - 103651/100*_c0_81 - 15307/50*_c0_82)**(-1.0)
+    _c0_252 = 6057*_c0_109
+    _c0_253 = 4038*_c0_79
+    _c0_254 = (98679/40)*_c0_204
+    _c0_255 = (32893/20)*_c0_208
+    _c0_256 = (17007/40)*_c0_233
+    _c0_257 = (5669/20)*_c0_236
+    _c0_258 = 283450*_c0_121
+    _c0_259 = 113700*_c0_124
+    _c0_260 = 6650*_c0_126
+    _c0_261 = (-52275/8*_c0_107 - 140127/40*_c0_108 - 8199*_c0_111 - 16797/20*_c0_112 - 1149/4*_c0_114 + (16323/2)*_c0_115 + (24297/20)*_c0_116 + (125127/40)*_c0_117 + (53775/8)*_c0_118 + 25*_c0_12 - _c0_120 - _c0_13*_c0_252 - _c0_13*_c0_253 + _c0_13*_c0_254 + _c0_13*_c0_255 - _c0_13*_c0_256 - _c0_13*_c0_257 - _c0_148*_c0_201 + _c0_148*_c0_80 - _c0_149*_c0_58 + _c0_149*_c0_81 + _c0_150*_c0_39 - _c0_150*_c0_59 + _c0_151 + _c0_252*omega + _c0_253*omega - _c0_254*omega - _c0_255*omega + _c0_256*omega + _c0_257*omega - _c0_258*_c0_58 + _c0_258*_c0_81 + _c0_259*_c0_39 - _c0_259*_c0_59 - _c0_260*_c0_35 + _c0_260*_c0_82 + (849/2)*_c0_28 + (12807/10)*_c0_35 - 71239/20*_c0_39 - 500*_c0_45 + 250*_c0_53 + (103151/20)*_c0_58 + (73739/20)*_c0_59 - 103651/20*_c0_81 - 15307/10*_c0_82)**(-1.0)
+    _c0_262 = 8076*_c0_79
+    _c0_263 = 12114*_c0_109
+    _c0_264 = (32893/10)*_c0_208
+    _c0_265 = (98679/20)*_c0_204
+    _c0_266 = (5669/10)*_c0_236
+    _c0_267 = (17007/20)*_c0_233
+    _c0_268 = 13300*_c0_126
+    _c0_269 = 227400*_c0_124
+    _c0_270 = 566900*_c0_121
+    _c0_271 = (-52275/4*_c0_107 - 140127/20*_c0_108 - 16398*_c0_111 - 16797/10*_c0_112 - 1149/2*_c0_114 + 16323*_c0_115 + (24297/10)*_c0_116 + (125127/20)*_c0_117 + (53775/4)*_c0_118 + (399/2)*_c0_119 + 50*_c0_12 - _c0_13*_c0_262 - _c0_13*_c0_263 + _c0_13*_c0_264 + _c0_13*_c0_265 - _c0_13*_c0_266 - _c0_13*_c0_267 - 150*_c0_134 + 75*_c0_135 + _c0_14*_c0_260 - _c0_201*_c0_258 - _c0_203 + _c0_258*_c0_39 - _c0_258*_c0_59 + _c0_258*_c0_80 - _c0_259*_c0_35 - _c0_259*_c0_58 + _c0_259*_c0_81 + _c0_259*_c0_82 - _c0_260*_c0_28 + _c0_260*_c0_39 - _c0_260*_c0_59 + _c0_262*omega + _c0_263*omega - _c0_264*omega - _c0_265*omega + _c0_266*omega + _c0_267*omega - _c0_268*_c0_35 + _c0_268*_c0_82 + _c0_269*_c0_39 - _c0_269*_c0_59 - _c0_270*_c0_58 + _c0_270*_c0_81 + 849*_c0_28 + (12807/5)*_c0_35 - 71239/10*_c0_39 - 1000*_c0_45 + 500*_c0_53 + (103151/10)*_c0_58 + (73739/10)*_c0_59 + 500*_c0_77 - 103651/10*_c0_81 - 15307/5*_c0_82 - 100*phi + 50)**(-1.0)
+    phi_dlnlam0 = -_c0_10/(-95943/1000*_c0_107 - 71409/1000*_c0_108 - _c0_110*_c0_13 + _c0_110*omega - 12933/200*_c0_111 - 12807/500*_c0_112 - _c0_113*_c0_13 + _c0_113*omega - 849/100*_c0_114 + (12933/200)*_c0_115 + (15057/500)*_c0_116 + (69909/1000)*_c0_117 + (95943/1000)*_c0_118 + _c0_128 + (549/50)*_c0_28 + (8817/250)*_c0_35 - 31981/500*_c0_39 + (4311/100)*_c0_58 + (31981/500)*_c0_59 - 4311/100*_c0_81 - 9067/250*_c0_82) - _c0_107*_c0_183 - 499863*_c0_108*_c0_172 - _c0_111*_c0_199 - 12807*_c0_112*_c0_145 - 2547*_c0_114*_c0_145 + _c0_115*_c0_199 + 15057*_c0_116*_c0_145 + 489363*_c0_117*_c0_172 + _c0_118*_c0_183 + 1197*_c0_119*_c0_145 - _c0_13*_c0_202 + _c0_14*_c0_221 - _c0_152*_c0_203 + 549*_c0_152*_c0_28 + _c0_16*omega/(-41463/250*_c0_107 - 101523/1000*_c0_108 - 20076/125*_c0_111 - 7401/250*_c0_112 - 999/100*_c0_114 + (20076/125)*_c0_115 + (9651/250)*_c0_116 + (95523/1000)*_c0_117 + (20919/125)*_c0_118 + _c0_121*_c0_212 - _c0_122*_c0_58 + _c0_124*_c0_211 - _c0_125*_c0_59 + _c0_126*_c0_210 - _c0_127*_c0_35 + _c0_128 + _c0_13*_c0_205 - _c0_13*_c0_206 - _c0_13*_c0_207 + _c0_13*_c0_209 - _c0_205*omega + _c0_206*omega + _c0_207*omega - _c0_209*omega + (699/50)*_c0_28 + (5406/125)*_c0_35 - 9923/100*_c0_39 - 10*_c0_45 + (13384/125)*_c0_58 + (10023/100)*_c0_59 - 13384/125*_c0_81 - 5906/125*_c0_82 - phi) + 26451*_c0_162*_c0_35 - 27201*_c0_162*_c0_82 - _c0_182*_c0_39 + _c0_182*_c0_59 + _c0_189*_c0_58 - _c0_189*_c0_81 + _c0_200*_c0_201 - _c0_200*_c0_80 + _c0_202*omega - _c0_210*_c0_251 - _c0_211*_c0_261 - _c0_212*_c0_271 - _c0_221*_c0_28 - _c0_229*_c0_35 + _c0_229*_c0_82 + _c0_230*_c0_39 - _c0_230*_c0_59 + 133*_c0_251*_c0_35 + 2274*_c0_261*_c0_59 + 5669*_c0_271*_c0_58 + 10*_c0_28/(_c0_101*_c0_44 - 2091/8*_c0_107 - 140127/1000*_c0_108 - 8199/25*_c0_111 - 16797/500*_c0_112 - 1149/100*_c0_114 + (16323/50)*_c0_115 + (24297/500)*_c0_116 + (125127/1000)*_c0_117 + (2151/8)*_c0_118 - _c0_122*_c0_201 + _c0_122*_c0_80 - _c0_125*_c0_58 + _c0_125*_c0_81 + _c0_127*_c0_39 - _c0_127*_c0_59 + _c0_128 + _c0_13*_c0_231 + _c0_13*_c0_232 - _c0_13*_c0_234 - _c0_13*_c0_235 - _c0_13*_c0_237 - _c0_13*_c0_238 - _c0_231*omega - _c0_232*omega + _c0_234*omega + _c0_235*omega + _c0_237*omega + _c0_238*omega - _c0_239*_c0_58 + _c0_239*_c0_81 + _c0_240*_c0_39 - _c0_240*_c0_59 - _c0_241*_c0_35 + _c0_241*_c0_82 + (849/50)*_c0_28 + _c0_29 + (12807/250)*_c0_35 - 71239/500*_c0_39 - 20*_c0_45 + (103151/500)*_c0_58 + (73739/500)*_c0_59 - 103651/500*_c0_81 - 15307/250*_c0_82) + _c0_95*omega/(-95943/250*_c0_107 - 71409/250*_c0_108 - 12933/50*_c0_111 - 12807/125*_c0_112 - 849/25*_c0_114 + (12933/50)*_c0_115 + (15057/125)*_c0_116 + (69909/250)*_c0_117 + (95943/250)*_c0_118 + (399/25)*_c0_119 - _c0_129*_c0_13 + _c0_129*omega - _c0_13*_c0_130 + _c0_130*omega + _c0_131*_c0_14 - _c0_131*_c0_28 - _c0_132*_c0_35 + _c0_132*_c0_82 + _c0_133*_c0_39 - _c0_133*_c0_59 - 798/25*_c0_14 + (1098/25)*_c0_28 + (17634/125)*_c0_35 - 31981/125*_c0_39 + _c0_44*_c0_92 + (4311/25)*_c0_58 + (31981/125)*_c0_59 - 4311/25*_c0_81 - 18134/125*_c0_82 - _c0_90*omega + _c0_91*omega + 4) - 1
+    _c0_272 = alpha + 1
+    _c0_273 = _c0_272*_c0_5
+    _c0_274 = _c0_27*_c0_273 + 1
+    pstar = _c0_274  # 3.15
+    _c0_275 = _c0_4*phi
+    _c0_276 = _c0_2**(-4.0)
+    dpstar = _c0_274 + phi*(_c0_1*_c0_272*_c0_276*_c0_32 - _c0_272*_c0_275 + 2*_c0_273)
+    _c0_277 = -_c0_32 + _c0_83 + 1
+    phi_dmu0 = phi*(_c0_11 + 3*_c0_13*(2*_c0_24*_c0_4*phi + _c0_24*_c0_8 - _c0_6 - _c0_8*phi) + 3*_c0_44 - _c0_49*(_c0_275*(_c0_32 - 6) + _c0_276*_c0_277*_c0_9 + _c0_277*_c0_4 - 2*_c0_6) + _c0_6)  # 5.3
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_15*chi*(1 - alpha**2)  # 2.17
+    eps = (1/2)*zeta/lambda_  # 2.20.1
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
+    theta = (u_theta + 1)**(-2.0)  # 2.18
+    gamma = lambda_/numpy.sqrt(theta)
+    # tau0: root of its residual (2.29); the temperature ratio T0/T
+    def _residual_tau0(tau0):
+        _r2_0 = 2*lambda0/numpy.sqrt(theta)
+        _r2_1 = numpy.sqrt(mu)
+        _r2_2 = numpy.sqrt(numpy.pi)
+        _r2_3 = mu/tau0 + 1
+        _r2_4 = numpy.sqrt(_r2_3)
+        _r2_5 = ((1/2)*omega + 1/2)**2
+        _r2_6 = _r2_2*_r2_4*_r2_5*chi0
+        _r2_7 = alpha0 + 1
+        _r2_8 = M*_r2_7
+        _r2_9 = _r2_8*(-1/2*_r2_3*_r2_8 + 1)
+        _r2_10 = _r2_6*_r2_9/_r2_1
+        _r2_11 = numpy.sqrt(tau0)
+        _r2_12 = (4/3)*_r2_1/_r2_11
+        return _r2_0*(tau0 - 1/theta) + (8/3)*_r2_10*tau0**(3/2), M**2*_r2_12*_r2_6*_r2_7**2 + _r2_0 + 4*_r2_10*_r2_11 - _r2_12*_r2_2*_r2_5*_r2_9*chi0/_r2_4
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
+    _c2_0 = tau0**(-1.0)
+    beta = _c2_0*mu  # 2.28
+    gamma0 = lambda0/numpy.sqrt(theta)
+    _c2_1 = beta + 1
+    _c2_2 = numpy.sqrt(_c2_1)
+    _c2_3 = numpy.sqrt(beta)
+    _c2_4 = _c2_3**(-1.0)
+    _c2_5 = numpy.sqrt(numpy.pi)
+    _c2_6 = ((1/2)*omega + 1/2)**2
+    _c2_7 = _c2_5*_c2_6*chi0
+    _c2_8 = _c2_4*_c2_7
+    _c2_9 = _c2_2*_c2_8
+    _c2_10 = M*_c2_1
+    _c2_11 = alpha0 + 1
+    _c2_12 = (1/2)*_c2_11
+    _c2_13 = -_c2_10*_c2_12 + 1
+    _c2_14 = M*_c2_11
+    _c2_15 = _c2_13*_c2_14
+    zeta0 = (8/3)*_c2_15*_c2_9  # 2.27
+    _c2_16 = M**2
+    _c2_17 = _c2_11**2*_c2_16
+    _c2_18 = (4/3)*_c2_9
+    _c2_19 = beta**(3/2)
+    _c2_20 = _c2_2**(-1.0)
+    beta_dzeta0 = beta*((4/3)*M*_c2_11*_c2_13*_c2_20*_c2_4*_c2_5*_c2_6*chi0 - 4/3*_c2_15*_c2_2*_c2_7/_c2_19 - _c2_17*_c2_18)
+    xi = M0*(1 - _c2_0)
+    _c2_21 = beta**(-1.0)
+    _c2_22 = 5*_c2_21
+    _c2_23 = 2*xi
+    _c2_24 = 18*xi**2
+    _c2_25 = beta**2
+    _c2_26 = _c2_25**(-1.0)
+    _c2_27 = 5*beta
+    _c2_28 = _c2_26*(_c2_27 + 8)
+    _c2_29 = _c2_27 + 5
+    _c2_30 = 3*alpha0
+    _c2_31 = -_c2_30
+    _c2_32 = alpha0**2
+    _c2_33 = 2*_c2_1**2*_c2_16*(_c2_31 + 2*_c2_32 + 4)
+    _c2_34 = 25*alpha0
+    _c2_35 = 74 - 58*alpha0
+    _c2_36 = xi*(14*alpha0 - 22)
+    nuA = -_c2_10*(-_c2_21*_c2_35 + _c2_28*_c2_36 + _c2_34 - 25) + _c2_21*_c2_23*(25*beta + 66) + _c2_22*(11*beta + 6) + _c2_24*_c2_28 - _c2_26*_c2_29*(_c2_27 + 6) + _c2_28*_c2_33  # c7
+    _c2_37 = 5*alpha0
+    _c2_38 = 10*xi + 5
+    nuB = -_c2_1*_c2_22 + _c2_10*(-_c2_21*_c2_36 - _c2_37 + 5) + _c2_21*_c2_24 + _c2_21*_c2_33 + _c2_38  # c8
+    _c2_39 = 6*beta
+    _c2_40 = 8*beta + 5
+    nuC = -_c2_10*(-_c2_34 + _c2_35*beta + _c2_36*_c2_40 + 25) - _c2_23*(66*beta + 25) + _c2_24*_c2_40 + _c2_27*(_c2_39 + 11) - _c2_29*(_c2_39 + 5) + _c2_33*_c2_40  # c9
+    nuD = _c2_10*(_c2_36 - _c2_37 + 5) - _c2_24 - _c2_33 + _c2_38  # c10
+    nu1 = _c2_14*_c2_18  # c1
+    _c2_41 = (2/3)*_c2_20
+    nu2 = _c2_14*_c2_41*_c2_8  # c2
+    _c2_42 = M0**(-1.0)
+    _c2_43 = _c2_16*_c2_42
+    _c2_44 = _c2_11*_c2_43*_c2_7
+    nu3 = -_c2_41*_c2_44*beta**(5/2)  # c3
+    _c2_45 = _c2_14*_c2_7
+    _c2_46 = (2/15)*_c2_19/_c2_1**(3/2)
+    nu4 = _c2_45*_c2_46*(-_c2_21*_c2_29*nuB + nuA)  # c4
+    nu5 = (4/15)*_c2_20*_c2_3*_c2_45*nuB  # c5
+    nu6 = -_c2_44*_c2_46*(_c2_29*nuD + nuC)  # c6
+    _c2_47 = theta**3
+    _c2_48 = tau0*theta
+    _c2_49 = theta**5
+    _c2_50 = theta**(11/2)
+    _c2_51 = 2*lambda0
+    _c2_52 = theta**4
+    Delta_theta0 = -_c2_47*(_c2_48*lambda0 - _c2_48*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_49*_c2_51 - _c2_49*lambda_ + _c2_50*beta_dzeta0 - _c2_50*zeta0 + 3*_c2_52*lambda_)  # d4
+    _c2_53 = theta**(7/2)
+    _c2_54 = _c2_53*zeta0
+    _c2_55 = _c2_47*_c2_51
+    _c2_56 = theta**2
+    _c2_57 = phi_dlnchi*zeta
+    _c2_58 = 2*lambda_*phi_dlnlam
+    _c2_59 = Delta_theta0*_c2_58
+    _c2_60 = _c2_58*tau0
+    phi_Delta_phi0 = -(Delta_theta0*_c2_57*theta**(9/2) - _c2_47*_c2_59 + _c2_47*_c2_60 + _c2_51*_c2_56*phi_dlnlam0 + _c2_52*_c2_59 + _c2_53*_c2_57*tau0 - _c2_54*phi_dlnchi0*tau0 - _c2_55*phi_dlnlam0*tau0 - _c2_56*_c2_60)/(_c2_53*beta_dzeta0 - _c2_54 - _c2_55)  # d5
+    _c2_61 = alpha + 1
+    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_5*_c2_61*chi*(49/16 - 33/16*alpha)  # a7
+    _c2_62 = chi*phi
+    a_star = ((3/5)*_c2_61**2*_c2_62*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
+    _c2_63 = theta**(-1.0)
+    Phi_n = -gamma*phi_dlnR*(2*_c2_63 - 2) + zeta*(phi_dlnchi + 1)
+    c_star = (Phi_n*a_star + (6/5)*_c2_61*_c2_62*alpha*(alpha - 1)*((1/2)*phi_dlnchi + 1))/(3*gamma + nu_kappa)  # a6
+    L11 = gamma0 + nu1
+    _c2_64 = tau0**2
+    L12 = _c2_64*nu2
+    _c2_65 = _c2_64**(-1.0)
+    L21 = _c2_65*(2*gamma0*(-_c2_0*_c2_63 + 1) + nu5)  # b15
+    L22 = 3*gamma0 + nu4
+    shift_T = 2*_c2_63*gamma + (1/2)*zeta
+    _c2_66 = M0*_c2_12
+    _c2_67 = chi0*phi*(omega + 1)**3
+    _c2_68 = Delta_theta0*theta + tau0
+    X1 = _c2_66*_c2_67 + _c2_68 - mu*pstar  # b16
+    _c2_69 = M0**2
+    _c2_70 = 9*alpha0
+    _c2_71 = M*M0
+    _c2_72 = _c2_16*(_c2_30 + 6*_c2_32 + 2) + 5*_c2_69 + _c2_71*(1 - _c2_70)
+    _c2_73 = (1/10)*_c2_11
+    X2 = M0*_c2_67*_c2_73*mu*(M*_c2_42*tau0*(_c2_72 - 5) + 6*_c2_17)/tau0**3 + _c2_65*_c2_68  # b17
+    DT_1 = X1/(L11 - shift_T)  # 4.11
+    _c2_74 = L12*L21
+    _c2_75 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_74 + shift_T**2)**(-1.0)
+    _c2_76 = _c2_64*nu3
+    _c2_77 = _c2_76*a_star
+    DT_2 = _c2_75*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_77 - X1*shift_T + _c2_64*a_star*nu3*shift_T)  # b18
+    _c2_78 = a_star*nu6
+    a0_2 = _c2_75*(L11*X2 - L11*_c2_78 - L21*X1 + L21*_c2_77 - X2*shift_T + _c2_78*shift_T)  # b22.3
+    _c2_79 = L11**(-1.0)
+    D0_1 = _c2_79*tau0  # 4.12
+    _c2_80 = (L11*L22 - _c2_74)**(-1.0)
+    D0_2 = L22*_c2_80*tau0  # b20
+    DU_1 = _c2_79*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_80*(-L22*gamma + L22*gamma0)  # b25
+    _c2_81 = _c2_1*_c2_21*_c2_66*phi_dmu0 - dpstar*mu + phi_Delta_phi0
+    Y1_1 = DT_1*Phi_n + _c2_81  # b21
+    Y1_2 = DT_2*Phi_n + _c2_81  # b22.1
+    Y2_2 = Phi_n*a0_2 + _c2_43*_c2_73*phi_dmu0*(-_c2_1*_c2_27 + 3*_c2_17*beta**3 + _c2_25*_c2_72 + beta*(_c2_16*(_c2_31 + 3*_c2_32 + 5) + 11*_c2_69 + _c2_71*(13 - _c2_70))) + _c2_65*phi_Delta_phi0  # b22.2
+    D_1 = Y1_1*_c2_79  # 4.13
+    D_2 = _c2_80*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_76*c_star)  # b22
+    _out = {
+        'theta': theta,
+        'tau0': tau0,
+        'gamma': gamma,
+        'gamma0': gamma0,
+        'zeta': zeta,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': DT_1,
+        'DT_2': DT_2,
+        'DU_1': DU_1,
+        'DU_2': DU_2,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['theta']
+
+
+def tau0(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['tau0']
+
+
+def gamma(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['gamma']
+
+
+def gamma0(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['gamma0']
+
+
+def zeta(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['zeta']
+
+
+def zeta0(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['zeta0']
+
+
+def nu1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu1']
+
+
+def nu2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu2']
+
+
+def nu3(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu3']
+
+
+def nu4(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu4']
+
+
+def nu5(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu5']
+
+
+def nu6(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu6']
+
+
+def D0_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['D0_1']
+
+
+def D0_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['D0_2']
+
+
+def D_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['D_1']
+
+
+def D_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['D_2']
+
+
+def DT_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['DT_1']
+
+
+def DT_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['DT_2']
+
+
+def DU_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['DU_1']
+
+
+def DU_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['DU_2']

@@ -1,0 +1,376 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen) from the scene "tracer_dilute_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Dilute limit (phi -> 0 at fixed lambda) of the tracer diffusion coefficients, d = 3.
+
+Same outputs as the general scene.  Input ``lam`` is lambda of 2.20; then
+gamma* = lam theta^(-1/2) and gamma0* = (omega/mu) lam theta^(-1/2) (3.10b with
+R0/R -> 1), chi = chi0 = 1, p* = 1.  Terms proportional to phi vanish except
+phi*Delta_phi0, which stays finite because phi dln(lambda)/dphi -> -1.
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
+* ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'tracer_dilute_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 703  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = x[bad].flat[0] if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f'); stops when every step is at rounding level."""
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = f / fp
+        x = x - step
+        if not (numpy.abs(step) > 4.0 * _EPS * numpy.abs(x)).any():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega, alpha, alpha0, lam):
+    """All outputs of the scene 'tracer_dilute_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'lam': lam})
+    mu = _args['mu']
+    omega = _args['omega']
+    alpha = _args['alpha']
+    alpha0 = _args['alpha0']
+    lam = _args['lam']
+    _c0_0 = (mu + 1)**(-1.0)
+    M = _c0_0
+    M0 = _c0_0*mu
+    lambda_ = lam  # 2.20
+    lambda0 = lambda_*omega/mu  # 3.10b
+    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(1 - alpha**2)  # 2.17
+    eps = (1/2)*zeta/lambda_  # 2.20.1
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
+    theta = (u_theta + 1)**(-2.0)  # 2.18
+    gamma = lambda_/numpy.sqrt(theta)
+    # tau0: root of its residual (2.29); the temperature ratio T0/T
+    def _residual_tau0(tau0):
+        _r2_0 = 2*lambda0/numpy.sqrt(theta)
+        _r2_1 = numpy.sqrt(mu)
+        _r2_2 = numpy.sqrt(numpy.pi)
+        _r2_3 = mu/tau0 + 1
+        _r2_4 = numpy.sqrt(_r2_3)
+        _r2_5 = ((1/2)*omega + 1/2)**2
+        _r2_6 = _r2_2*_r2_4*_r2_5
+        _r2_7 = alpha0 + 1
+        _r2_8 = M*_r2_7
+        _r2_9 = _r2_8*(-1/2*_r2_3*_r2_8 + 1)
+        _r2_10 = _r2_6*_r2_9/_r2_1
+        _r2_11 = numpy.sqrt(tau0)
+        _r2_12 = (4/3)*_r2_1/_r2_11
+        return _r2_0*(tau0 - 1/theta) + (8/3)*_r2_10*tau0**(3/2), M**2*_r2_12*_r2_6*_r2_7**2 + _r2_0 + 4*_r2_10*_r2_11 - _r2_12*_r2_2*_r2_5*_r2_9/_r2_4
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
+    _c2_0 = tau0**(-1.0)
+    beta = _c2_0*mu  # 2.28
+    gamma0 = lambda0/numpy.sqrt(theta)
+    _c2_1 = beta + 1
+    _c2_2 = numpy.sqrt(_c2_1)
+    _c2_3 = numpy.sqrt(beta)
+    _c2_4 = _c2_3**(-1.0)
+    _c2_5 = numpy.sqrt(numpy.pi)
+    _c2_6 = ((1/2)*omega + 1/2)**2
+    _c2_7 = _c2_5*_c2_6
+    _c2_8 = _c2_4*_c2_7
+    _c2_9 = _c2_2*_c2_8
+    _c2_10 = alpha0 + 1
+    _c2_11 = M*_c2_1
+    _c2_12 = -1/2*_c2_10*_c2_11 + 1
+    _c2_13 = M*_c2_10
+    _c2_14 = _c2_12*_c2_13
+    zeta0 = (8/3)*_c2_14*_c2_9  # 2.27
+    _c2_15 = M**2
+    _c2_16 = (4/3)*_c2_9
+    _c2_17 = beta**(3/2)
+    _c2_18 = _c2_2**(-1.0)
+    beta_dzeta0 = beta*((4/3)*M*_c2_10*_c2_12*_c2_18*_c2_4*_c2_5*_c2_6 - _c2_10**2*_c2_15*_c2_16 - 4/3*_c2_14*_c2_2*_c2_7/_c2_17)
+    xi = M0*(1 - _c2_0)
+    _c2_19 = beta**(-1.0)
+    _c2_20 = 5*_c2_19
+    _c2_21 = 2*xi
+    _c2_22 = 18*xi**2
+    _c2_23 = beta**(-2.0)
+    _c2_24 = 5*beta
+    _c2_25 = _c2_23*(_c2_24 + 8)
+    _c2_26 = _c2_24 + 5
+    _c2_27 = 2*_c2_1**2*_c2_15*(2*alpha0**2 - 3*alpha0 + 4)
+    _c2_28 = 25*alpha0
+    _c2_29 = 74 - 58*alpha0
+    _c2_30 = xi*(14*alpha0 - 22)
+    nuA = -_c2_11*(-_c2_19*_c2_29 + _c2_25*_c2_30 + _c2_28 - 25) + _c2_19*_c2_21*(25*beta + 66) + _c2_20*(11*beta + 6) + _c2_22*_c2_25 - _c2_23*_c2_26*(_c2_24 + 6) + _c2_25*_c2_27  # c7
+    _c2_31 = 5*alpha0
+    _c2_32 = 10*xi + 5
+    nuB = -_c2_1*_c2_20 + _c2_11*(-_c2_19*_c2_30 - _c2_31 + 5) + _c2_19*_c2_22 + _c2_19*_c2_27 + _c2_32  # c8
+    _c2_33 = 6*beta
+    _c2_34 = 8*beta + 5
+    nuC = -_c2_11*(-_c2_28 + _c2_29*beta + _c2_30*_c2_34 + 25) - _c2_21*(66*beta + 25) + _c2_22*_c2_34 + _c2_24*(_c2_33 + 11) - _c2_26*(_c2_33 + 5) + _c2_27*_c2_34  # c9
+    nuD = _c2_11*(_c2_30 - _c2_31 + 5) - _c2_22 - _c2_27 + _c2_32  # c10
+    nu1 = _c2_13*_c2_16  # c1
+    _c2_35 = (2/3)*_c2_18
+    nu2 = _c2_13*_c2_35*_c2_8  # c2
+    _c2_36 = _c2_10*_c2_15*_c2_7/M0
+    nu3 = -_c2_35*_c2_36*beta**(5/2)  # c3
+    _c2_37 = _c2_13*_c2_7
+    _c2_38 = (2/15)*_c2_17/_c2_1**(3/2)
+    nu4 = _c2_37*_c2_38*(-_c2_19*_c2_26*nuB + nuA)  # c4
+    nu5 = (4/15)*_c2_18*_c2_3*_c2_37*nuB  # c5
+    nu6 = -_c2_36*_c2_38*(_c2_26*nuD + nuC)  # c6
+    _c2_39 = theta**3
+    _c2_40 = tau0*theta
+    _c2_41 = theta**5
+    _c2_42 = theta**(11/2)
+    _c2_43 = 2*lambda0
+    _c2_44 = theta**4
+    Delta_theta0 = -_c2_39*(_c2_40*lambda0 - _c2_40*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_41*_c2_43 - _c2_41*lambda_ + _c2_42*beta_dzeta0 - _c2_42*zeta0 + 3*_c2_44*lambda_)  # d4
+    _c2_45 = theta**(7/2)
+    _c2_46 = theta**2
+    _c2_47 = 2*lambda_
+    phi_Delta_phi0 = -(2*Delta_theta0*_c2_39*lambda_ - Delta_theta0*_c2_44*_c2_47 - _c2_39*_c2_47*tau0 + 2*_c2_39*lambda0*tau0 - _c2_43*_c2_46 + 2*_c2_46*lambda_*tau0)/(-_c2_39*_c2_43 + _c2_45*beta_dzeta0 - _c2_45*zeta0)  # d5
+    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_5*(49/16 - 33/16*alpha)*(alpha + 1)  # a7
+    a_star = (gamma + nu_kappa - 3/2*zeta)**(-1.0)  # a5
+    Phi_n = zeta
+    c_star = Phi_n*a_star/(3*gamma + nu_kappa)  # a6
+    L11 = gamma0 + nu1
+    _c2_48 = tau0**2
+    L12 = _c2_48*nu2
+    _c2_49 = _c2_48**(-1.0)
+    _c2_50 = theta**(-1.0)
+    L21 = _c2_49*(2*gamma0*(-_c2_0*_c2_50 + 1) + nu5)  # b15
+    L22 = 3*gamma0 + nu4
+    shift_T = 2*_c2_50*gamma + (1/2)*zeta
+    _c2_51 = -mu
+    _c2_52 = Delta_theta0*theta + tau0
+    X1 = _c2_51 + _c2_52  # b16
+    X2 = _c2_49*_c2_52  # b17
+    DT_1 = X1/(L11 - shift_T)  # 4.11
+    _c2_53 = L12*L21
+    _c2_54 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_53 + shift_T**2)**(-1.0)
+    _c2_55 = _c2_48*nu3
+    _c2_56 = _c2_55*a_star
+    DT_2 = _c2_54*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_56 - X1*shift_T + _c2_48*a_star*nu3*shift_T)  # b18
+    _c2_57 = a_star*nu6
+    a0_2 = _c2_54*(L11*X2 - L11*_c2_57 - L21*X1 + L21*_c2_56 - X2*shift_T + _c2_57*shift_T)  # b22.3
+    _c2_58 = L11**(-1.0)
+    D0_1 = _c2_58*tau0  # 4.12
+    _c2_59 = (L11*L22 - _c2_53)**(-1.0)
+    D0_2 = L22*_c2_59*tau0  # b20
+    DU_1 = _c2_58*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_59*(-L22*gamma + L22*gamma0)  # b25
+    _c2_60 = _c2_51 + phi_Delta_phi0
+    Y1_1 = DT_1*Phi_n + _c2_60  # b21
+    Y1_2 = DT_2*Phi_n + _c2_60  # b22.1
+    Y2_2 = Phi_n*a0_2 + _c2_49*phi_Delta_phi0  # b22.2
+    D_1 = Y1_1*_c2_58  # 4.13
+    D_2 = _c2_59*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_55*c_star)  # b22
+    _out = {
+        'theta': theta,
+        'tau0': tau0,
+        'gamma': gamma,
+        'gamma0': gamma0,
+        'zeta': zeta,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': DT_1,
+        'DT_2': DT_2,
+        'DU_1': DU_1,
+        'DU_2': DU_2,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega, alpha, alpha0, lam):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['theta']
+
+
+def tau0(mu, omega, alpha, alpha0, lam):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['tau0']
+
+
+def gamma(mu, omega, alpha, alpha0, lam):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['gamma']
+
+
+def gamma0(mu, omega, alpha, alpha0, lam):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['gamma0']
+
+
+def zeta(mu, omega, alpha, alpha0, lam):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['zeta']
+
+
+def zeta0(mu, omega, alpha, alpha0, lam):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['zeta0']
+
+
+def nu1(mu, omega, alpha, alpha0, lam):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['nu1']
+
+
+def nu2(mu, omega, alpha, alpha0, lam):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['nu2']
+
+
+def nu3(mu, omega, alpha, alpha0, lam):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['nu3']
+
+
+def nu4(mu, omega, alpha, alpha0, lam):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['nu4']
+
+
+def nu5(mu, omega, alpha, alpha0, lam):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['nu5']
+
+
+def nu6(mu, omega, alpha, alpha0, lam):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['nu6']
+
+
+def D0_1(mu, omega, alpha, alpha0, lam):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['D0_1']
+
+
+def D0_2(mu, omega, alpha, alpha0, lam):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['D0_2']
+
+
+def D_1(mu, omega, alpha, alpha0, lam):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['D_1']
+
+
+def D_2(mu, omega, alpha, alpha0, lam):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['D_2']
+
+
+def DT_1(mu, omega, alpha, alpha0, lam):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['DT_1']
+
+
+def DT_2(mu, omega, alpha, alpha0, lam):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['DT_2']
+
+
+def DU_1(mu, omega, alpha, alpha0, lam):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['DU_1']
+
+
+def DU_2(mu, omega, alpha, alpha0, lam):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['DU_2']

@@ -1,0 +1,263 @@
+"""Printers: a :class:`~sonine_gen.scene.Scene` to a numpy module and to LaTeX.
+
+The numpy module imports only numpy.  Consecutive definitions are grouped into blocks
+between the roots; each block goes through SymPy's common-subexpression elimination once,
+so shared factors (powers of beta, the prefactors of Appendix C, ...) are computed once.
+Roots are solved by the monotone Newton iteration described in :class:`Root`.
+
+Output is deterministic: the same SymPy version and the same scene give the same bytes
+(the build script also fixes PYTHONHASHSEED).
+"""
+
+from __future__ import annotations
+
+import textwrap
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from .scene import Def, Param, Root, Scene
+
+HEADER = '''\
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by {producer} from the scene "{scene}" with SymPy {sympy_version}.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+'''
+
+
+class _Printer(NumPyPrinter):
+    """NumPy printer with elementwise Min/Max (SymPy prints amin/amax over an axis)."""
+
+    def _print_Min(self, expr):
+        return self._nested("numpy.minimum", expr.args)
+
+    def _print_Max(self, expr):
+        return self._nested("numpy.maximum", expr.args)
+
+    def _nested(self, fn, args):
+        out = self._print(args[0])
+        for a in args[1:]:
+            out = f"{fn}({out}, {self._print(a)})"
+        return out
+
+
+def _printer() -> _Printer:
+    return _Printer({"fully_qualified_modules": True, "allow_unknown_functions": False})
+
+
+def _pyname(sym: sp.Symbol) -> str:
+    return sym.name
+
+
+def _block_code(defs: list[Def], prefix: str, indent: str) -> list[str]:
+    """CSE over one block of definitions; returns assignment lines."""
+    pr = _printer()
+    exprs = [d.expr for d in defs]
+    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix), order="canonical")
+    # Definitions of a block use earlier ones, so a shared subexpression may contain a
+    # name defined inside the block: emit each one lazily, just before its first user.
+    rdef = dict(repl)
+    order = {s: i for i, (s, _) in enumerate(repl)}
+    done: set = set()
+    lines = []
+
+    def need(e):
+        for s in sorted(e.free_symbols & rdef.keys(), key=order.__getitem__):
+            if s not in done:
+                need(rdef[s])
+                done.add(s)
+                lines.append(f"{indent}{s} = {pr.doprint(rdef[s])}")
+
+    for d, e in zip(defs, reduced):
+        need(e)
+        comment = f"  # {d.label}" if d.label else ""
+        lines.append(f"{indent}{_pyname(d.name)} = {pr.doprint(e)}{comment}")
+    return lines
+
+
+def _count_ops(scene: Scene) -> int:
+    total = 0
+    for s in scene.steps:
+        total += sp.count_ops(s.expr if isinstance(s, Def) else s.residual)
+    return total
+
+
+_RUNTIME = '''
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = x[bad].flat[0] if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f'); stops when every step is at rounding level."""
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = f / fp
+        x = x - step
+        if not (numpy.abs(step) > 4.0 * _EPS * numpy.abs(x)).any():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+'''
+
+
+def numpy_module(scene: Scene, producer: str) -> str:
+    scene = scene.pruned()
+    pr = _printer()
+    params = scene.inputs
+    argnames = [p.symbol.name for p in params]
+    lines: list[str] = []
+    lines.append(HEADER.format(producer=producer, scene=scene.name, sympy_version=sp.__version__))
+    doc = scene.doc.strip() + "\n\nInputs (valid ranges):\n\n" + "\n".join(
+        f"* ``{p.symbol.name}`` in {p.interval()}: {p.doc}" for p in params
+    )
+    doc += "\n\nOutputs of :func:`evaluate` (dict of float64 arrays):\n\n" + "\n".join(
+        f"* ``{k}``" for k in scene.outputs
+    )
+    lines.append('"""' + doc + '\n"""\n')
+    lines.append("import numpy\n")
+    lines.append(f"SCENE = {scene.name!r}")
+    lines.append(f"OUTPUT_KEYS = {tuple(scene.outputs)!r}")
+    lines.append(f"OPERATION_COUNT = {_count_ops(scene)}  # SymPy count_ops of the emitted steps\n")
+    lines.append("#: name -> (lo, hi, lo_open, hi_open, interval text)")
+    lines.append("_PARAMS = {")
+    for p in params:
+        hi = "float('inf')" if p.hi == float("inf") else repr(float(p.hi))
+        lines.append(f"    {p.symbol.name!r}: ({p.lo!r}, {hi}, {p.lo_open!r}, {p.hi_open!r}, {p.interval()!r}),")
+    lines.append("}")
+    lines.append(_RUNTIME)
+
+    # Roots: one residual function each.
+    body: list[str] = []
+    ind = "    "
+    block: list[Def] = []
+    nblock = 0
+
+    def flush():
+        nonlocal block, nblock
+        if block:
+            body.extend(_block_code(block, f"_c{nblock}_", ind))
+            nblock += 1
+            block = []
+
+    for s in scene.steps:
+        if isinstance(s, Def):
+            block.append(s)
+            continue
+        flush()
+        x = s.name
+        f = s.residual
+        fp = sp.diff(f, x)
+        repl, (fr, fpr) = sp.cse([f, fp], symbols=sp.numbered_symbols(f"_r{nblock}_"), order="canonical")
+        inner = [f"{ind}{ind}{a} = {pr.doprint(b)}" for a, b in repl]
+        inner.append(f"{ind}{ind}return {pr.doprint(fr)}, {pr.doprint(fpr)}")
+        label = f" ({s.label})" if s.label else ""
+        body.append(f"{ind}# {x.name}: root of its residual{label}; {s.doc}".rstrip("; "))
+        body.append(f"{ind}def _residual_{x.name}({x.name}):")
+        body.extend(inner)
+        body.append(f"{ind}{x.name} = _monotone_newton(_residual_{x.name}, {pr.doprint(s.start)} + 0.0 * {argnames[0]})")
+    flush()
+
+    sig = ", ".join(argnames)
+    lines.append(f"\ndef evaluate({sig}):")
+    lines.append(
+        textwrap.indent(
+            f'"""All outputs of the scene {scene.name!r} at the given parameters (numpy broadcasting).\n\n'
+            "Raises ValueError naming the parameter when an input is outside its valid range,\n"
+            'is NaN, or when the shapes do not broadcast.\n"""',
+            ind,
+        )
+    )
+    lines.append(f"{ind}_args, _shape = _prepare({{{', '.join(f'{a!r}: {a}' for a in argnames)}}})")
+    for a in argnames:
+        lines.append(f"{ind}{a} = _args[{a!r}]")
+    lines.extend(body)
+    lines.append(f"{ind}_out = {{")
+    for k, e in scene.outputs.items():
+        lines.append(f"{ind}{ind}{k!r}: {pr.doprint(e)},")
+    lines.append(f"{ind}}}")
+    lines.append(f"{ind}return {{k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}}")
+
+    # One documented accessor per output key.
+    for k in scene.outputs:
+        lines.append(f"\n\ndef {k}({sig}):")
+        lines.append(f'{ind}"""Output ``{k}`` of :func:`evaluate` (same arguments; computes all outputs)."""')
+        lines.append(f"{ind}return evaluate({sig})[{k!r}]")
+    lines.append("")
+    return "\n".join(lines)
+
+
+def latex_document(scene: Scene, producer: str) -> str:
+    """The scene's definitions in reading order, one equation each (paper notation)."""
+    scene = scene.pruned()
+    names = {p.symbol: p.symbol.name for p in scene.inputs}
+    from .symbols import LATEX_NAMES
+
+    symnames = {}
+    for s in scene.steps:
+        if s.latex:
+            symnames[s.name] = s.latex
+    for p in scene.inputs:
+        if p.symbol.name in LATEX_NAMES:
+            symnames[p.symbol] = LATEX_NAMES[p.symbol.name]
+    for n in ("theta", "tau0"):
+        symnames.setdefault(sp.Symbol(n, positive=True), LATEX_NAMES[n])
+    out = ["% " + line if line else "%" for line in HEADER.format(
+        producer=producer, scene=scene.name, sympy_version=sp.__version__).replace("# ", "").splitlines()]
+    out.append(r"\documentclass{article}")
+    out.append(r"\usepackage{amsmath,amssymb}")
+    out.append(r"\usepackage[a4paper,margin=1.5cm]{geometry}")
+    out.append(r"\allowdisplaybreaks")
+    out.append(r"\begin{document}")
+    out.append(r"\section*{Scene \texttt{" + scene.name.replace("_", r"\_") + "}}")
+    out.append(scene.doc.strip().split("\n\n")[0].replace("_", r"\_").replace("*", "$^*$"))
+    del names
+    for s in scene.steps:
+        lhs = symnames.get(s.name, sp.latex(s.name))
+        tag = f"\\tag{{{s.label}}}" if s.label else r"\notag"
+        if isinstance(s, Def):
+            rhs = sp.latex(s.expr, symbol_names=symnames)
+            out.append(r"\begin{multline*}" if False else r"\begin{equation*}")
+            out.append(f"{lhs} = {rhs} {tag}")
+        else:
+            rhs = sp.latex(s.residual, symbol_names=symnames)
+            out.append(r"\begin{equation*}")
+            out.append(f"0 = {rhs} \\quad\\text{{(root }}{lhs}\\text{{)}} {tag}")
+        out.append(r"\end{equation*}")
+    out.append(r"\end{document}")
+    out.append("")
+    return "\n".join(out)
