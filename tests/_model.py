@@ -1,0 +1,41 @@
+"""Access to the symbolic model (derivations/model.py) from the tests."""
+
+import sys
+from functools import lru_cache
+from pathlib import Path
+
+import sympy as sp
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "derivations"))
+
+import model  # noqa: E402
+
+
+@lru_cache(maxsize=None)
+def general():
+    return model.build(model.general_closure())
+
+
+def numeric_chain(ns, values: dict, targets) -> dict:
+    """Evaluate the model's definitions in order from the given base ``values`` (symbol name
+    -> number); names present in ``values`` override the model's definition."""
+    known = {}
+    by_name = {}
+    for s in ns.steps:
+        by_name[s.name.name] = s.name
+    env = {sp.Symbol(k, positive=True): v for k, v in values.items()}
+    env |= {sp.Symbol(k, real=True): v for k, v in values.items()}
+    for s in ns.steps:
+        n = s.name.name
+        if n in values:
+            known[n] = values[n]
+            continue
+        if not hasattr(s, "expr"):
+            continue
+        free = s.expr.free_symbols
+        if all(f in env for f in free):
+            v = float(s.expr.xreplace(env).evalf(30))
+            known[n] = v
+            env[s.name] = v
+    return {t: known[t] for t in targets}
