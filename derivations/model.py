@@ -94,7 +94,10 @@ mu0T_e = (
 )
 Rfun_e = 10 * phi / (1 - phi) + (1 - phi) ** 3 * (1 + R("1.5") * sp.sqrt(phi))  # 2.10
 a_e = 1 - R("2.660") * phi + R("9.096") * phi**2 - R("11.338") * phi**3  # 2.22
-R0fun_e = 1 + (Rfun_e - 1) * (a_e * omega + (1 - a_e) * omega**2)  # 2.21
+# 2.21, R0 = 1 + (R-1)[a omega + (1-a) omega^2], written as R + (R-1)(omega-1)(1+(1-a)omega):
+# the same function, but exactly R at omega = 1 in floating point (mechanically equivalent
+# particles then have gamma0* = gamma* to the last bit).
+R0fun_e = Rfun_e + (Rfun_e - 1) * (omega - 1) * (1 + (1 - a_e) * omega)
 lam_e = sp.sqrt(2) * pi ** (d / 2) / (2**d * d * sp.gamma(d / 2) * phi) * Rfun_e / sp.sqrt(tex)  # 2.20
 lam0_over_lam_e = omega / mu * R0fun_e / Rfun_e  # 3.10b
 pstar_e = 1 + 2 ** (d - 2) * chi_e * phi * (1 + alpha)  # 3.15

@@ -5,7 +5,8 @@ D_U* change sign; D^T* and D_U* vanish for mechanically equivalent particles): t
 error is measured against the size of the terms whose difference forms the coefficient,
 which is what a float64 evaluation can resolve.  Those sizes are, in units of the
 first-Sonine denominator nu1* + gamma0*: D^T* ~ mu p* + tau0 (the terms of X1*),
-D* ~ mu (p* + phi dp*/dphi) + |zeta* D^T*| (the terms of Y1*), D_U* ~ gamma* + gamma0*.  zeta* and zeta0* vanish for elastic collisions: their terms
+D* ~ mu (p* + phi dp*/dphi) + |zeta* D^T*| (the terms of Y1*), D_U* ~ gamma* + gamma0*;
+for D^T* the denominator is that of 4.11 when it is the smaller one.  zeta* and zeta0* vanish for elastic collisions: their terms
 are of the size of the collision frequency nu1*.
 """
 
@@ -23,8 +24,9 @@ def term_scale(key: str, ref: dict, mu_pstar) -> np.ndarray:
         return val
     den = np.abs(ref["nu1"]) + np.abs(ref["gamma0"])
     mu_terms = np.asarray(mu_pstar) + ref["tau0"]
-    if base == "DT":
-        s = mu_terms / den
+    if base == "DT":  # its first-Sonine denominator nu1* + gamma0* - 2 gamma*/theta - zeta*/2 can be small
+        den_T = np.abs(ref["nu1"] + ref["gamma0"] - 2 * ref["gamma"] / ref["theta"] - ref["zeta"] / 2)
+        s = mu_terms / np.minimum(den, den_T)
     elif base == "D":
         s = (mu_terms + np.abs(ref["zeta"] * ref["DT_1"])) / den
     else:

@@ -165,9 +165,10 @@ class _State:
         return _bracket_root(lambda t: self.Omega0(theta, t), mp.mpf("0.5"), mp.mpf(2))
 
 
-def reference(mu, omega, alpha, alpha0, phi=None, tex=None, *, lam=None, dps=50) -> dict:
+def reference(mu, omega, alpha, alpha0, phi=None, tex=None, *, lam=None, dps=50, internals=False) -> dict:
     """All outputs of the general scene (``phi``, ``tex``) or of the dilute scene (``lam``),
-    as mpmath numbers computed at ``dps`` decimal digits."""
+    as mpmath numbers computed at ``dps`` decimal digits.  With ``internals`` the dict also
+    holds intermediate quantities (Delta_theta0, phi_Delta_phi0, a_star, c_star, X1, X2, ...)."""
     with mp.workdps(dps):
         mu, omega, alpha, alpha0 = (mp.mpf(x) for x in (mu, omega, alpha, alpha0))
         if lam is not None:
@@ -179,7 +180,8 @@ def reference(mu, omega, alpha, alpha0, phi=None, tex=None, *, lam=None, dps=50)
         st = _State(mu, omega, alpha, alpha0, phi, tex)
         th = st.theta()
         t0 = st.tau0(th)
-        return _coefficients(st, th, t0)
+        out = _coefficients(st, th, t0)
+        return out if internals else {k: out[k] for k in KEYS}
 
 
 def _coefficients(st: _State, th, t0) -> dict:
@@ -253,7 +255,9 @@ def _coefficients(st: _State, th, t0) -> dict:
         out[f"DU_{n}"] = solve(L, [gamma0 - gamma, 0], n)[0]
         a0 = DT[1] if n == 2 else 0
         out[f"D_{n}"] = solve(L, [Y1(DT[0]) - t0**2 * nu["nu3"] * cc, Y2(a0) - nu["nu6"] * cc], n)[0]
-    return {k: out[k] for k in KEYS}
+    out.update(Delta_theta0=Dth, phi_Delta_phi0=phiDph, a_star=a_st, c_star=c_st, X1=X1, X2=X2,
+               beta_dzeta0=beta * mp.diff(lambda b_: zeta0_star(b_, mu, omega, alpha0, c0), beta))
+    return out
 
 
 def relaxation_slope(mu, omega, alpha, alpha0, phi, tex, *, h="1e-20", dps=50):
