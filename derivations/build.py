@@ -38,16 +38,20 @@ def write(path: Path, text: str) -> bool:
     return True
 
 
-def main() -> int:
-    out = ROOT / "generated"
-    out.mkdir(exist_ok=True)
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder (default generated/)")
+    out = ap.parse_args(argv).out
+    out.mkdir(parents=True, exist_ok=True)
     jobs = [("tracer_d3", model.general_scene), ("tracer_dilute_d3", model.dilute_scene)]
     changed = [write(out / "__init__.py", INIT)]
     for name, make_scene in tqdm(jobs, desc="scenes", unit="scene"):
         scene = make_scene()
         changed.append(write(out / f"{name}.py", codegen.numpy_module(scene, PRODUCER)))
         changed.append(write(out / f"{name}.tex", codegen.latex_document(scene, PRODUCER)))
-    print(f"generated/: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
+    print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
     return 0
 
 

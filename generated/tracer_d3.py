@@ -79,7 +79,7 @@ def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
     bad = (x <= lo) if lo_open else (x < lo)
     bad = bad | ((x >= hi) if hi_open else (x > hi))
     if bad.any():
-        first = x[bad].flat[0] if x.ndim else float(x)
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
         raise ValueError(f"{name} must lie in {interval}, got {first!r}")
 
 
@@ -101,12 +101,15 @@ def _prepare(args):
 def _monotone_newton(fun, x, maxiter=200):
     """Newton's method for f(x) = 0 from a start to the right of the root of a function
     that is convex and increasing there: the iterates decrease monotonically to the root.
-    ``fun(x)`` returns (f, f'); stops when every step is at rounding level."""
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level, so
+    its result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
     for _ in range(maxiter):
         f, fp = fun(x)
-        step = f / fp
+        step = numpy.where(done, 0.0, f / fp)
         x = x - step
-        if not (numpy.abs(step) > 4.0 * _EPS * numpy.abs(x)).any():
+        done = done | ~(numpy.abs(step) > 4.0 * _EPS * numpy.abs(x))
+        if done.all():
             return x
     raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
 

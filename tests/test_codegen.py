@@ -1,0 +1,62 @@
+"""Generated code: importable without SymPy, deterministic, with a provenance header."""
+
+import ast
+import filecmp
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+GEN = ROOT / "generated"
+MODULES = ["tracer_d3.py", "tracer_dilute_d3.py"]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_imports_only_numpy(name):
+    tree = ast.parse((GEN / name).read_text())
+    imported = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            imported |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            imported.add((node.module or "").split(".")[0])
+    assert imported == {"numpy"}
+
+
+def test_runs_with_sympy_and_mpmath_unavailable():
+    code = (
+        "import sys; sys.modules['sympy'] = None; sys.modules['mpmath'] = None\n"
+        "from sonine_gen.generated import tracer_d3, tracer_dilute_d3\n"
+        "import sonine_gen\n"
+        "r = sonine_gen.evaluate(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1)\n"
+        "assert 0 < r['D0_2'] < 1\n"
+        "print('ok')\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip() == "ok"
+
+
+@pytest.mark.parametrize("name", MODULES + ["tracer_d3.tex", "tracer_dilute_d3.tex"])
+def test_header_names_the_producer(name):
+    head = (GEN / name).read_text().splitlines()[:5]
+    assert any("GENERATED FILE - DO NOT EDIT" in line for line in head)
+    assert any("derivations/build.py" in line and "SymPy" in line for line in head)
+
+
+def test_regeneration_is_deterministic_and_matches_committed(tmp_path):
+    outs = []
+    for i in range(2):
+        out = tmp_path / f"run{i}"
+        res = subprocess.run([sys.executable, str(ROOT / "derivations" / "build.py"), "--out", str(out)],
+                             capture_output=True, text=True, env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": str(i + 1)})
+        assert res.returncode == 0, res.stderr
+        outs.append(out)
+    names = sorted(p.name for p in outs[0].iterdir())
+    assert names == sorted(p.name for p in GEN.iterdir() if p.suffix in (".py", ".tex"))
+    match, mismatch, errors = filecmp.cmpfiles(outs[0], outs[1], names, shallow=False)
+    assert not mismatch and not errors
+    match, mismatch, errors = filecmp.cmpfiles(outs[0], GEN, names, shallow=False)
+    assert not mismatch and not errors, f"generated/ is stale: {mismatch}"
