@@ -16,7 +16,7 @@ import textwrap
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from .scene import Def, Param, Root, Scene
+from .scene import Def, Scene
 
 HEADER = '''\
 # ----------------------------------------------------------------------------
@@ -226,41 +226,30 @@ def numpy_module(scene: Scene, producer: str) -> str:
 
 def latex_document(scene: Scene, producer: str) -> str:
     """The scene's definitions in reading order, one equation each (paper notation)."""
-    scene = scene.pruned()
-    names = {p.symbol: p.symbol.name for p in scene.inputs}
     from .symbols import LATEX_NAMES
 
-    symnames = {}
-    for s in scene.steps:
-        if s.latex:
-            symnames[s.name] = s.latex
+    scene = scene.pruned()
+    symnames = {s.name: s.latex for s in scene.steps if s.latex}
     for p in scene.inputs:
-        if p.symbol.name in LATEX_NAMES:
-            symnames[p.symbol] = LATEX_NAMES[p.symbol.name]
-    for n in ("theta", "tau0"):
-        symnames.setdefault(sp.Symbol(n, positive=True), LATEX_NAMES[n])
-    out = ["% " + line if line else "%" for line in HEADER.format(
-        producer=producer, scene=scene.name, sympy_version=sp.__version__).replace("# ", "").splitlines()]
-    out.append(r"\documentclass{article}")
-    out.append(r"\usepackage{amsmath,amssymb}")
-    out.append(r"\usepackage[a4paper,margin=1.5cm]{geometry}")
-    out.append(r"\allowdisplaybreaks")
-    out.append(r"\begin{document}")
-    out.append(r"\section*{Scene \texttt{" + scene.name.replace("_", r"\_") + "}}")
-    out.append(scene.doc.strip().split("\n\n")[0].replace("_", r"\_").replace("*", "$^*$"))
-    del names
+        symnames[p.symbol] = LATEX_NAMES.get(p.symbol.name, p.symbol.name)
+    header = HEADER.format(producer=producer, scene=scene.name, sympy_version=sp.__version__)
+    out = ["%" + line.lstrip("#") for line in header.splitlines()]
+    out += [
+        r"\documentclass{article}",
+        r"\usepackage{amsmath,amssymb}",
+        r"\usepackage[a4paper,margin=1.5cm]{geometry}",
+        r"\allowdisplaybreaks",
+        r"\begin{document}",
+        r"\section*{Scene \texttt{" + scene.name.replace("_", r"\_") + "}}",
+        "Definitions in evaluation order; equation numbers are the paper's labels.",
+    ]
     for s in scene.steps:
         lhs = symnames.get(s.name, sp.latex(s.name))
         tag = f"\\tag{{{s.label}}}" if s.label else r"\notag"
         if isinstance(s, Def):
-            rhs = sp.latex(s.expr, symbol_names=symnames)
-            out.append(r"\begin{multline*}" if False else r"\begin{equation*}")
-            out.append(f"{lhs} = {rhs} {tag}")
+            body = f"{lhs} = {sp.latex(s.expr, symbol_names=symnames)}"
         else:
-            rhs = sp.latex(s.residual, symbol_names=symnames)
-            out.append(r"\begin{equation*}")
-            out.append(f"0 = {rhs} \\quad\\text{{(root }}{lhs}\\text{{)}} {tag}")
-        out.append(r"\end{equation*}")
-    out.append(r"\end{document}")
-    out.append("")
+            body = f"0 = {sp.latex(s.residual, symbol_names=symnames)} \\quad\\text{{(root }}{lhs}\\text{{)}}"
+        out += [r"\begin{equation*}", f"{body} {tag}", r"\end{equation*}"]
+    out += [r"\end{document}", ""]
     return "\n".join(out)

@@ -108,14 +108,14 @@ class Scene:
                 raise ValueError(f"{self.name}: output {k} uses undefined {unknown}")
 
     def pruned(self) -> "Scene":
-        """Fold numeric definitions into their users and drop steps no output needs."""
+        """Fold numeric definitions and aliases into their users; drop steps no output needs."""
         self.check()
         consts: dict[sp.Symbol, sp.Expr] = {}
         steps: list[Step] = []
         for s in self.steps:
             if isinstance(s, Def):
                 e = s.expr.xreplace(consts)
-                if e.is_number:
+                if e.is_number or isinstance(e, sp.Symbol):  # constants and plain aliases
                     consts[s.name] = e
                     continue
                 steps.append(Def(s.name, e, s.doc, s.label, s.latex))

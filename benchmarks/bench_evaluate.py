@@ -1,0 +1,128 @@
+"""`make bench`: cost of evaluating every output of the general scene at 10^6 points.
+
+Contenders, all in this process and run:
+
+* ``generated``: the generated numpy module (CSE, roots by monotone Newton);
+* ``lambdify``: what a user writes by hand from the same model: every output inlined into
+  one un-simplified SymPy expression (no CSE) and ``sympy.lambdify``'d, with the two roots
+  found by the same Newton iteration on lambdified, inlined residuals;
+* ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated.
+
+Times are medians over repeats (after one warm-up call); ratios are against the generated
+module in the same run.  Not a test: nothing fails on timing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "derivations"))
+
+import model  # noqa: E402
+import sonine_gen  # noqa: E402
+from sonine_gen import reference  # noqa: E402
+from sonine_gen.scene import Def  # noqa: E402
+
+
+def sample(n, seed=1):
+    rng = np.random.default_rng(seed)
+    return {
+        "mu": 10 ** rng.uniform(-2, 2, n), "omega": rng.uniform(0.2, 5, n),
+        "alpha": rng.uniform(0.3, 1, n), "alpha0": rng.uniform(0.3, 1, n),
+        "phi": rng.uniform(0.01, 0.45, n), "tex": 10 ** rng.uniform(-3, 2, n),
+    }
+
+
+def median_time(fn, repeats):
+    fn()  # warm-up
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def lambdify_baseline():
+    scene = model.general_scene()
+    args = [p.symbol for p in scene.inputs]
+    roots = scene.roots()
+    u, t0 = roots[0].name, roots[1].name
+
+    def inline(e):
+        return scene.inline(e)
+
+    res_u = inline(roots[0].residual)
+    start_u = inline(roots[0].start)
+    res_t = inline(roots[1].residual)
+    start_t = inline(roots[1].start)
+    printer_mods = [{"Min": np.minimum, "Max": np.maximum}, "numpy"]
+    f_u = sp.lambdify(args + [u], [res_u, sp.diff(res_u, u)], modules=printer_mods, cse=False)
+    s_u = sp.lambdify(args, start_u, modules=printer_mods, cse=False)
+    f_t = sp.lambdify(args + [u, t0], [res_t, sp.diff(res_t, t0)], modules=printer_mods, cse=False)
+    s_t = sp.lambdify(args + [u], start_t, modules=printer_mods, cse=False)
+    outs = [inline(e) for e in scene.outputs.values()]
+    f_out = sp.lambdify(args + [u, t0], outs, modules=printer_mods, cse=False)
+    keys = list(scene.outputs)
+    eps = np.finfo(float).eps
+
+    def newton(f, x):
+        for _ in range(200):
+            val, der = f(x)
+            step = val / der
+            x = x - step
+            if not (np.abs(step) > 4 * eps * np.abs(x)).any():
+                return x
+        return x
+
+    def evaluate(**p):
+        a = [p[s.name] for s in args]
+        uu = newton(lambda x: f_u(*a, x), s_u(*a) + 0 * a[0])
+        tt = newton(lambda x: f_t(*a, uu, x), s_t(*a, uu) + 0 * a[0])
+        return dict(zip(keys, f_out(*a, uu, tt)))
+
+    ops = sum(sp.count_ops(e) for e in outs)
+    return evaluate, ops
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--points", type=int, default=10**6)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--mp-points", type=int, default=40)
+    a = ap.parse_args(argv)
+    pts = sample(a.points)
+    t_gen = median_time(lambda: sonine_gen.evaluate(**pts), a.repeats)
+    t0 = time.perf_counter()
+    lam_eval, ops = lambdify_baseline()
+    t_build = time.perf_counter() - t0
+    t_lam = median_time(lambda: lam_eval(**pts), max(1, a.repeats // 2))
+    # consistency of the baseline (it is the same model): max relative difference
+    sub = {k: v[:1000] for k, v in pts.items()}
+    g, l_ = sonine_gen.evaluate(**sub), lam_eval(**sub)
+    diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
+    mp_pts = sample(a.mp_points, seed=2)
+    t = time.perf_counter()
+    for i in range(a.mp_points):
+        reference.reference(**{k: float(v[i]) for k, v in mp_pts.items()})
+    t_mp = (time.perf_counter() - t) / a.mp_points * a.points
+    from sonine_gen.generated import tracer_d3
+    print(f"general scene, all {len(g)} outputs, {a.points} points (medians of {a.repeats})")
+    print(f"  {'method':<28} {'seconds':>10} {'ns/point':>10} {'x generated':>12}")
+    for name, tt in (("generated numpy", t_gen), ("lambdify, inlined, no CSE", t_lam),
+                     ("mpmath reference (extrap.)", t_mp)):
+        print(f"  {name:<28} {tt:10.3f} {tt / a.points * 1e9:10.0f} {tt / t_gen:12.1f}")
+    print(f"  operations: generated {tracer_d3.OPERATION_COUNT}, inlined {ops} (sympy.count_ops)")
+    print(f"  lambdify build time {t_build:.1f} s; max rel. difference lambdify vs generated {diff:.1e}")
+
+
+if __name__ == "__main__":
+    main()
