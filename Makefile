@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench clean-venv
+.PHONY: all generated run test check-generated bench accuracy clean-venv
 
 all: generated
 
@@ -35,6 +35,9 @@ test: check-generated
 
 bench: generated
 	$(PY) benchmarks/bench_evaluate.py
+
+accuracy: generated
+	$(PY) benchmarks/accuracy.py
 
 clean-venv:
 	rm -rf $(VENV)

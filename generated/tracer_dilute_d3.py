@@ -97,14 +97,17 @@ def _prepare(args):
 def _monotone_newton(fun, x, maxiter=200):
     """Newton's method for f(x) = 0 from a start to the right of the root of a function
     that is convex and increasing there: the iterates decrease monotonically to the root.
-    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level, so
-    its result does not depend on the other elements of the batch."""
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
     done = numpy.zeros(numpy.shape(x), dtype=bool)
     for _ in range(maxiter):
         f, fp = fun(x)
         step = numpy.where(done, 0.0, f / fp)
         x = x - step
-        done = done | ~(numpy.abs(step) > 4.0 * _EPS * numpy.abs(x))
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
         if done.all():
             return x
     raise RuntimeError("Newton iteration did not converge")  # pragma: no cover

@@ -117,3 +117,28 @@ def test_delta_theta_against_derivative_free_slope(p):
            S["zeta0"]: r["zeta0"], S["beta_dzeta0"]: r["beta_dzeta0"]}
     val = sp.N(expr.xreplace({k: sp.Float(v, 40) for k, v in env.items()}), 30)
     assert abs(float(val) / float(r["Delta_theta0"]) - 1) < 1e-12
+
+
+def test_newton_stops_at_the_rounding_noise_of_the_residual():
+    """Regression: here the tau0 residual has rounding noise larger than slope x ulp, and an
+    iteration that waits for a step below 4 eps |x| cycles forever."""
+    p = dict(mu=0.03195599681127199, omega=0.3814480573900301, alpha=0.9970299241356015,
+             alpha0=0.9331384172833508, phi=0.4294594504775217, tex=76.3641733539532)
+    got = sonine_gen.evaluate(**p)
+    r = ref_mod.reference(**p)
+    assert abs(float(got["tau0"]) / float(r["tau0"]) - 1) <= 1e-13
+
+
+def test_roots_converge_on_a_wide_box():
+    """Half a million points of a box wider than the tested one (mu in [1e-4, 1e4],
+    omega in [0.1, 10], alpha, alpha0 in [0.05, 1], phi in [1e-8, 0.59], T_ex* in [1e-6, 1e6]):
+    every root converges and stays in its physical range."""
+    rng = np.random.default_rng(3)
+    n = 500_000
+    p = dict(mu=10 ** rng.uniform(-4, 4, n), omega=10 ** rng.uniform(-1, 1, n), alpha=rng.uniform(0.05, 1, n),
+             alpha0=rng.uniform(0.05, 1, n), phi=10 ** rng.uniform(-8, np.log10(0.59), n), tex=10 ** rng.uniform(-6, 6, n))
+    out = sonine_gen.evaluate(**p)
+    assert np.all((out["theta"] > 0) & (out["theta"] <= 1))
+    assert np.all(np.isfinite(out["tau0"]) & (out["tau0"] > 0))
+    assert all(np.isfinite(v).all() for v in out.values())  # poles of D^T*, D* are not hit at random
+    assert np.all(out["D0_1"] > 0) and np.all(out["D0_2"] > 0)  # Sec. VII: D0* > 0
