@@ -107,3 +107,14 @@ def test_quadrature_normalisation():
     val = maxwellian_moment(lambda V1, V2, V1p, s: 1.0 + 0 * V1[:, 0], sp_, **RULE)
     mean_g = math.sqrt(8 * 1.0 / (math.pi * 0.5))
     assert val == pytest.approx(math.pi * mean_g, rel=1e-13)
+
+
+def test_quadrature_error_bar():
+    """The stated error bar of the quadrature: refining every rule (Hermite 7 -> 9 nodes,
+    radial 48 -> 64, polar 12 -> 16, azimuth 16 -> 24) changes no moment by more than
+    1e-13 relative, so the rule is converged to rounding and RTOL = 1e-11 is conservative."""
+    sp_ = Species(0.05, 0.3, 0.4, 0.35)
+    coarse = collision_frequencies(sp_, n_density=1.0, **RULE)
+    fine = collision_frequencies(sp_, n_density=1.0, n_herm=9, n_rad=64, n_cos=16, n_az=24)
+    for k in coarse:
+        assert coarse[k] == pytest.approx(fine[k], rel=1e-13, abs=1e-15), k
