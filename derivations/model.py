@@ -1,24 +1,23 @@
 """Tracer diffusion in a granular suspension: the model of the paper in SymPy.
 
 Reads like Secs. II-V and Appendices A-D of the paper; equation labels in brackets.  The
-engine (``sonine_gen``) provides the scene container, the Sonine truncations, the
-l'Hopital derivatives of the steady state and the printers; this file holds the physics.
+engine (``sonine_gen``) provides the scene container, the moment engine, the Sonine
+truncations, the l'Hopital derivatives of the steady state and the printers; this file
+and ``collision.py`` hold the physics.
 
-What is taken from the paper, and how it is checked (tests/ and docs/errata.md):
+Where each ingredient comes from, and how it is checked (tests/ and docs/errata.md):
 
 * closures 5.1-5.3, 2.10, 2.21-2.22 (d = 3): transcribed (they are models, not results);
-* collision frequencies nu1..nu6 (c1-c10) and zeta0 (2.27): Appendix C as printed, with the
-  stray lambda of c10 read as xi; every one is checked against a direct quadrature of its
-  defining integral (b3-b5, b11-b13, 2.25) in ``tests/test_collision_integrals.py``;
-* K0 moments (b7b, b14) and the chemical-potential terms of b21/b22.2: checked against a
-  quadrature of 3.16;
-* Fokker-Planck moments: derived in ``tests/test_fokker_planck.py`` by integrating the
-  operator of 3.7 against V and S0 (this decides b9 against b15: b15 is right);
-* moments of the source terms 3.11-3.13: X2* gains theta*Delta_theta0/tau0^2 (f0 depends on
-  T through tau0(theta)); derived in ``tests/test_source_moments.py``;
+* collision frequencies nu1..nu6 (b3-b5, b11-b13), zeta0 (2.25), the K0 moments (b7b,
+  b14, the mu0 terms of b21/b22.2), the Fokker-Planck entries and the moments of the source
+  terms 3.11, 3.13: *derived* in general d by ``collision.py`` with the moment engine; they
+  equal Appendix C (with c10's lambda read as xi), b9/b15 (b15 right) and b16, b22.1,
+  b22.2 exactly, and X2* of b17 gains theta*Delta_theta0/tau0^2; every collision moment is
+  also checked against a direct quadrature (``tests/test_collision_integrals.py``);
 * Delta_theta0 and Delta_phi0: derived here from d1-d2 by l'Hopital's rule
-  (``sonine_gen.steady``), compared with d4, d5 in the tests;
-* host coefficients a*, c* (a5-a7): inputs from the host's own theory (GGG19a).
+  (``sonine_gen.steady``), identical to d4, d5;
+* host coefficients a*, c* (a5-a7): inputs from the host's own theory (GGG19a), which
+  needs the host's integral equations (not derived here).
 """
 
 from __future__ import annotations
@@ -27,6 +26,7 @@ from types import SimpleNamespace
 
 import sympy as sp
 
+import collision
 from sonine_gen import steady
 from sonine_gen.scene import Def, Param, Root, Scene
 from sonine_gen.sonine import SonineSystem
@@ -164,6 +164,15 @@ def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
         S[name] = sym
         return sym
 
+    M0sym = pos("M0")
+
+    def engine(e):
+        """An expression of derivations/collision.py in this model's symbols (d = 3); the
+        factor M - 1 = -M0 is named so that no 1 - M is formed in floating point."""
+        e = sp.factor(collision.reduced(e, 3))
+        e = e.replace(lambda z: z.is_Add and sp.expand(z - (M - 1)) == 0, lambda z: -M0sym)
+        return e.xreplace({collision.sbar: sbar_, collision.phi: closure["phi"]})
+
     # --- closures (numbers are folded away by the scene)
     M = define("M", M_, doc="m/(m+m0)", latex="M", kind=pos)
     M0 = define("M0", M0_, doc="m0/(m+m0)", latex="M_0", kind=pos)
@@ -206,10 +215,7 @@ def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
 
     # --- steady state of the tracer (2.27, 2.29)
     beta_ = pos("_beta")
-    zeta0_of_beta = (
-        4 * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * chi0 * M * sbar_ ** (d - 1)
-        * sp.sqrt((1 + beta_) / beta_) * (1 + alpha0) * (1 - M * (1 + beta_) * (1 + alpha0) / 2)
-    )  # 2.27
+    zeta0_of_beta = engine(collision.frequencies()["zeta0"]).xreplace({pos("beta"): beta_})  # from 2.25
     t0 = pos("tau0")
     gamma0_ = lam0 / sp.sqrt(th)
     c = M * (1 + alpha0) / 2
@@ -227,62 +233,17 @@ def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
     )
     beta = define("beta", mu / t0, "2.28", latex=r"\beta", kind=pos)
     gamma0 = define("gamma0", lam0 / sp.sqrt(th), latex=r"\gamma_0^*", kind=pos)
-    zeta0 = define("zeta0", zeta0_of_beta.subs(beta_, beta), "2.27", latex=r"\zeta_0^*")
+    zeta0 = define("zeta0", zeta0_of_beta.subs(beta_, beta), "2.25", latex=r"\zeta_0^*")
     beta_dzeta0 = define(
         "beta_dzeta0", (beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta),
         latex=r"\beta\partial_\beta\zeta_0^*",
     )
 
-    # --- collision frequencies (Appendix C, c1-c10; lambda of c10 read as xi)
-    xi = define("xi", M0 * (1 - 1 / t0), latex=r"\xi")
-    pre = pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * sbar_ ** (d - 1) * chi0
-    pre2 = pre / (d + 2)
-    q = 2 * alpha0**2 - (d + 3) / 2 * alpha0 + d + 1
-    b = beta
-    A = define("nuA", (
-        2 * M**2 * ((1 + b) / b) ** 2 * q * (d + 5 + (d + 2) * b)
-        - M * (1 + b) * (
-            xi * b**-2 * ((d + 5) + (d + 2) * b) * ((11 + d) * alpha0 - 5 * d - 7)
-            - b**-1 * (20 + d * (15 - 7 * alpha0) + d**2 * (1 - alpha0) - 28 * alpha0)
-            - (d + 2) ** 2 * (1 - alpha0)
-        )
-        + 3 * (d + 3) * xi**2 * b**-2 * (d + 5 + (d + 2) * b)
-        + 2 * xi * b**-1 * (24 + 11 * d + d**2 + (d + 2) ** 2 * b)
-        + (d + 2) * b**-1 * (d + 3 + (d + 8) * b)
-        - (d + 2) * (1 + b) * b**-2 * (d + 3 + (d + 2) * b)
-    ), "c7", latex="A")
-    B = define("nuB", (
-        (d + 2) * (1 + 2 * xi)
-        + M * (1 + b) * ((d + 2) * (1 - alpha0) - ((11 + d) * alpha0 - 5 * d - 7) * xi / b)
-        + 3 * (d + 3) * xi**2 / b
-        + 2 * M**2 * q / b * (1 + b) ** 2
-        - (d + 2) / b * (1 + b)
-    ), "c8", latex="B")
-    C = define("nuC", (
-        2 * M**2 * (1 + b) ** 2 * q * (d + 2 + (d + 5) * b)
-        - M * (1 + b) * (
-            xi * (d + 2 + (d + 5) * b) * ((11 + d) * alpha0 - 5 * d - 7)
-            + b * (20 + d * (15 - 7 * alpha0) + d**2 * (1 - alpha0) - 28 * alpha0)
-            + (d + 2) ** 2 * (1 - alpha0)
-        )
-        + 3 * (d + 3) * xi**2 * (d + 2 + (d + 5) * b)
-        - 2 * xi * ((d + 2) ** 2 + (24 + 11 * d + d**2) * b)
-        + (d + 2) * b * (d + 8 + (d + 3) * b)
-        - (d + 2) * (1 + b) * (d + 2 + (d + 3) * b)
-    ), "c9", latex="C")
-    Dc = define("nuD", (
-        (d + 2) * (2 * xi - b)
-        + M * (1 + b) * ((d + 2) * (1 - alpha0) + ((11 + d) * alpha0 - 5 * d - 7) * xi)  # erratum: xi, not lambda
-        - 3 * (d + 3) * xi**2
-        - 2 * M**2 * q * (1 + b) ** 2
-        + (d + 2) * (1 + b)
-    ), "c10", latex="D")
-    nu1 = define("nu1", 2 * pre * M * (1 + alpha0) * sp.sqrt((1 + b) / b), "c1", latex=r"\nu_1^*")
-    nu2 = define("nu2", pre * M * (1 + alpha0) / sp.sqrt(b * (1 + b)), "c2", latex=r"\nu_2^*")
-    nu3 = define("nu3", -pre * M**2 / M0 * (1 + alpha0) * b ** sp.Rational(5, 2) / sp.sqrt(1 + b), "c3", latex=r"\nu_3^*")
-    nu4 = define("nu4", pre2 * M * (1 + alpha0) * (b / (1 + b)) ** sp.Rational(3, 2) * (A - (d + 2) * (1 + b) / b * B), "c4", latex=r"\nu_4^*")
-    nu5 = define("nu5", 2 * pre2 * M * (1 + alpha0) * sp.sqrt(b / (1 + b)) * B, "c5", latex=r"\nu_5^*")
-    nu6 = define("nu6", -pre2 * M**2 / M0 * (1 + alpha0) * (b / (1 + b)) ** sp.Rational(3, 2) * (C + (d + 2) * (1 + b) * Dc), "c6", latex=r"\nu_6^*")
+    # --- collision frequencies b3-b5, b11-b13 from the moment engine (Appendix C is a check)
+    fr = collision.frequencies()
+    labels = {"nu1": "b3", "nu2": "b4", "nu3": "b5", "nu4": "b11", "nu5": "b12", "nu6": "b13"}
+    nu = {k: define(k, engine(fr[k]), labels[k], latex=rf"\nu_{k[-1]}^*") for k in labels}
+    nu1, nu2, nu3, nu4, nu5, nu6 = (nu[f"nu{i}"] for i in range(1, 7))
 
     # --- Delta_theta0, Delta_phi0 from d1-d2 by l'Hopital (derived, not typed)
     z, z0 = real("_zeta"), real("_zeta0")
@@ -316,22 +277,28 @@ def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
     c_star = define("c_star", (a_star * Phi + 3 * 2 ** (d - 2) / (d + 2) * chi * ph * (1 + alpha)
                                * (1 + phi_dlnchi / 2) * alpha * (alpha - 1)) / (nuk + 3 * gamma), "a6", latex="c^*")
 
-    # --- Sonine matrices (b15, b18.1, b23; the D system shares the D0 matrix)
-    L11 = define("L11", nu1 + gamma0, latex=r"\Lambda_{11}")
-    L12 = define("L12", t0**2 * nu2, latex=r"\Lambda_{12}")
-    L21 = define("L21", (nu5 + 2 * gamma0 * (1 - 1 / (th * t0))) / t0**2, "b15", latex=r"\Lambda_{21}")
-    L22 = define("L22", nu4 + 3 * gamma0, latex=r"\Lambda_{22}")
+    # --- Sonine matrices (b15, b18.1, b23; the D system shares the D0 matrix): collision
+    # frequencies plus the Fokker-Planck moments derived from the operator of 3.7
+    fp = {k: v.xreplace({sp.Symbol("_theta_tau0", positive=True): th * t0})
+          for k, v in collision.fokker_planck_rows(sp.Symbol("_theta_tau0", positive=True)).items()}
+    fp = {k: engine(v) for k, v in fp.items()}
+    L11 = define("L11", nu1 + gamma0 * fp["11"], latex=r"\Lambda_{11}")
+    L12 = define("L12", t0**2 * nu2 + gamma0 * fp["12"], latex=r"\Lambda_{12}")
+    L21 = define("L21", nu5 / t0**2 + gamma0 * fp["21"], "b15", latex=r"\Lambda_{21}")
+    L22 = define("L22", nu4 + gamma0 * fp["22"], latex=r"\Lambda_{22}")
     shiftT = define("shift_T", 2 * gamma / th + zeta / 2, latex=r"s_T")  # -(2 gamma/theta + zeta/2) A0 of 3.6
     tracer = sp.Matrix([[L11, L12], [L21, L22]])
     thermal = tracer - shiftT * sp.eye(2)
 
-    # --- source terms (b16, b17 with b14 and the tau0(theta) term)
-    X1 = define("X1", t0 + th * Dth - mu * pstar + half * (1 + omega) ** d * M0 * chi0 * ph * (1 + alpha0), "b16",
-                latex="X_1^*")
-    K14 = (1 + omega) ** d * chi0 * ph * (1 + alpha0) * (
-        M * t0 / M0 * ((d + 2) * (M0**2 - 1) + (2 * d - 5 - 9 * alpha0) * M0 * M + (d - 1 + 3 * alpha0 + 6 * alpha0**2) * M**2)
-        + 6 * M**2 * (1 + alpha0) ** 2)  # b14 / (d/4 n0 M0 T^2/m)
-    X2 = define("X2", (t0 + th * Dth) / t0**2 + mu * M0 / (2 * (d + 2) * t0**3) * K14, "b17", latex="X_2^*")
+    # --- source terms: moments of 3.11 and 3.13 (derivations/collision.py), the pressure
+    # terms -(p/rho) df0/dV and -(dp/dn)/m df0/dV, whose V-moments are -mu p* and
+    # -mu (p* + phi dp*/dphi) and whose S0-moments vanish
+    Dt, Dp = real("_theta_Dtheta"), real("_phi_Dphi")
+    src = {k: engine(v).xreplace({Dt: th * Dth, Dp: phiDph})
+           for k, v in collision.source_rows(Dt, Dp).items()}
+    k0 = {k: engine(v) for k, v in collision.k0_terms().items()}
+    X1 = define("X1", src["X1_src"] - mu * pstar + k0["X1_K"], "b16", latex="X_1^*")
+    X2 = define("X2", src["X2_src"] + k0["X2_K"], "b17", latex="X_2^*")
 
     host = {S["a_star"]: 2, S["c_star"]: 2}
     sysT = SonineSystem(thermal, sp.Matrix([X1 - t0**2 * nu3 * a_star, X2 - nu6 * a_star]), host)
@@ -349,16 +316,11 @@ def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
     DU2 = define("DU_2", sysU.truncation(2)[0], "b25", latex=r"D_U^*[2]")
 
     def Y1(DT):  # b22.1 (b21 at first order)
-        return Phi * DT + phiDph - mu * dpstar + half * M0 * (1 + alpha0) * (1 + beta) / beta * phi_dmu0
+        return Phi * DT + src["Y1_src"] - mu * dpstar + k0["Y1_mu0"] * phi_dmu0
 
-    poly = ((d + 8) * M0**2 + (7 + 2 * d - 9 * alpha0) * M0 * M + (2 + d + 3 * alpha0**2 - 3 * alpha0) * M**2) * b \
-        + 3 * M**2 * (1 + alpha0) ** 2 * b**3 \
-        + ((d + 2) * M0**2 + (2 * d - 5 - 9 * alpha0) * M0 * M + (d - 1 + 3 * alpha0 + 6 * alpha0**2) * M**2) * b**2 \
-        - (d + 2) * b * (1 + b)
     Y1_1 = define("Y1_1", Y1(DT1), "b21", latex=r"Y_1^*[1]")
     Y1_2 = define("Y1_2", Y1(DT2), "b22.1", latex=r"Y_1^*[2]")
-    Y2_2 = define("Y2_2", Phi * a02 + phiDph / t0**2 + M**2 / M0 * (1 + alpha0) * phi_dmu0 / (2 * (d + 2)) * poly,
-                  "b22.2", latex=r"Y_2^*[2]")
+    Y2_2 = define("Y2_2", Phi * a02 + src["Y2_src"] + k0["Y2_mu0"] * phi_dmu0, "b22.2", latex=r"Y_2^*[2]")
     sysD1 = SonineSystem(tracer, sp.Matrix([Y1_1 - t0**2 * nu3 * c_star, 0]), host)
     sysD2 = SonineSystem(tracer, sp.Matrix([Y1_2 - t0**2 * nu3 * c_star, Y2_2 - nu6 * c_star]), host)
     D1 = define("D_1", sysD1.truncation(1)[0], "4.13", latex=r"D^*[1]")

@@ -13,6 +13,7 @@ import pytest
 
 from sonine_gen.quadrature import Species, _dot, collision_frequencies, maxwellian_moment
 
+import _printed as _p
 from _model import general, numeric_chain
 
 POINTS = [  # (mu, omega, tau0, alpha0)
@@ -49,16 +50,14 @@ def test_model_against_quadrature(point, key):
 def test_c10_as_printed_fails(point):
     """c10 prints lambda (the drag parameter of 2.20) where xi = M0 (1 - 1/tau0) belongs.
     A collision integral cannot depend on the bath, and indeed with lambda != xi the nu6 of
-    c6 misses the quadrature of b13 by far more than its error (erratum E1)."""
+    c6 misses the quadrature of b13 by far more than its error (erratum E1); with xi it
+    agrees."""
     (mu, omega, tau0, alpha0), quad = point
-    M, M0 = 1 / (1 + mu), mu / (1 + mu)
-    xi, beta = M0 * (1 - 1 / tau0), mu / tau0
-    base = {"mu": mu, "omega": omega, "tau0": tau0, "alpha0": alpha0, "chi0": 1.0}
-    nuD = numeric_chain(general(), base, ["nuD"])["nuD"]
-    for lam in (0.1, 1.0, 10.0):  # printed c10: the xi multiplying [(11+d)alpha0 - 5d - 7] read as lambda
-        nuD_printed = nuD + M * (1 + beta) * ((11 + 3) * alpha0 - 15 - 7) * (lam - xi)
-        nu6_printed = _model_values(mu, omega, tau0, alpha0, {"nuD": nuD_printed})["nu6"]
-        assert abs(nu6_printed - quad["nu6"]) > 1e-4 * abs(quad["nu6"])
+    sub = {_p.M: 1 / (1 + mu), _p.beta: mu / tau0, _p.alpha0: alpha0, _p.chi0: 1, _p.sbar: (1 + omega) / 2, _p.d: 3}
+    assert float(_p.appendix_c()["nu6"].subs(sub)) == pytest.approx(quad["nu6"], rel=RTOL)
+    for lam in (0.1, 1.0, 10.0):
+        printed = float(_p.appendix_c(_p.lam_c10)["nu6"].subs(sub | {_p.lam_c10: lam}))
+        assert abs(printed - quad["nu6"]) > 1e-4 * abs(quad["nu6"])
 
 
 def test_k0_moments_b7b_b14(point):
