@@ -41,6 +41,8 @@ def _parser() -> argparse.ArgumentParser:
         e.add_argument(f"--{k}", type=float, default=v, help=f"(default {v})")
     e.add_argument("--lam", type=float, default=None,
                    help="use the dilute scene (phi -> 0 at fixed lambda of 2.20); --phi, --tex are ignored")
+    e.add_argument("--order", type=int, default=2,
+                   help="Sonine order N (default 2); N > 2 adds D0_3..D0_N, DU_3..DU_N (general scene)")
     e.add_argument("--json", action="store_true", help="print one JSON object")
     return p
 
@@ -56,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
             scene = "tracer_dilute_d3"
         else:
             params = {k: getattr(args, k) for k in DEFAULTS}
-            out = sonine_gen.evaluate(**params)
+            out = sonine_gen.evaluate(**params, order=args.order)
             scene = "tracer_d3"
     except ValueError as exc:
         print(f"sonine-gen: error: {exc}", file=sys.stderr)
@@ -68,5 +70,6 @@ def main(argv: list[str] | None = None) -> int:
     print(f"scene {scene}: " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
     width = max(map(len, values))
     for k, v in values.items():
-        print(f"  {k:<{width}}  {v: .15e}  {DESCRIPTIONS.get(k, '')}")
+        desc = DESCRIPTIONS.get(k) or (f"{k[:2]}* Sonine order {k.split('_')[1]}" if "_" in k else "")
+        print(f"  {k:<{width}}  {v: .15e}  {desc}")
     return 0

@@ -161,17 +161,20 @@ def radial(n, b) -> sp.Expr:
 _K1, _K2, _Q, _A, _B = sp.symbols("_k1 _k2 _q _A _B", positive=True)
 
 
-def pair_moment(integrand, pair: Pair) -> sp.Expr:
+def pair_moment(integrand, pair: Pair, numeric: bool = False) -> sp.Expr:
     """Closed form of the J- or K-moment (module docstring) with unit densities, chi0 = 1
     and sbar = 1 (multiply by n0 n chi0 sbar^(d-1) resp. sbar^d).
 
     ``integrand(V1, V2, V1p, s)`` receives :class:`Vec` objects and returns a scalar
     polynomial in their dot products (use ``Vec.dot``).  The kinematic coefficients
     a/A, a0/A, M(1+alpha0) and the Gaussian parameters A, b enter as plain symbols while
-    the polynomial is expanded (fast sparse arithmetic) and are substituted at the end."""
-    V1 = Vec(G=sp.Integer(1), g=_K1)
-    V2 = Vec(G=sp.Integer(1), g=-_K2)
-    V1p = V1 - S_HAT * (_Q * w)
+    the polynomial is expanded (fast sparse arithmetic) and are substituted at the end.
+    With ``numeric`` (all pair parameters are numbers) they enter as numbers from the start,
+    which keeps high-order Sonine moments cheap."""
+    k1, k2, q = (_K1, _K2, _Q) if not numeric else (pair.a / pair.A, pair.a0 / pair.A, pair.M * (1 + pair.alpha0))
+    V1 = Vec(G=sp.Integer(1), g=k1)
+    V2 = Vec(G=sp.Integer(1), g=-k2)
+    V1p = V1 - S_HAT * (q * w)
     F = sp.Poly(integrand(V1, V2, V1p, S_HAT) * w, r, x, y)  # the weight (s.g); Theta below
     after_G = sp.Poly(sp.expand(_gauss_G(F, _A)), g2, w)
     total = 0
