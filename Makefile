@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence clean-venv
 
 all: generated
 
@@ -38,6 +38,10 @@ bench: generated
 
 accuracy: generated
 	$(PY) benchmarks/accuracy.py
+
+# N-th Sonine convergence table and chart (docs/convergence.md), about 2 minutes
+convergence: generated
+	$(PY) derivations/convergence.py
 
 clean-venv:
 	rm -rf $(VENV)
