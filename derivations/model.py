@@ -65,6 +65,8 @@ INPUT_DOCS = {
 }
 INF = float("inf")
 PARAMS = {
+    "lam0": Param(sp.Symbol("lam0", positive=True), 0.0, float("inf"),
+                  doc="lambda0 of 3.10b, the tracer's reduced drag at theta = 1 (gamma0* = lambda0 theta^(-1/2))"),
     "mu": Param(mu, 0.0, INF, doc=INPUT_DOCS["mu"]),
     "omega": Param(omega, 0.0, INF, doc=INPUT_DOCS["omega"]),
     "alpha": Param(alpha, 0.0, 1.0, hi_open=False, doc=INPUT_DOCS["alpha"]),
@@ -152,9 +154,42 @@ def dilute_closure() -> dict[str, sp.Expr]:
     return out
 
 
+UNDEFINED = sp.Symbol("_not_defined_for_this_closure", real=True)  # a scene using it fails its check
+
+
+def disk_closure() -> dict[str, sp.Expr]:
+    """Hard disks (d = 2) at finite density with user-supplied drag parameters.
+
+    chi: Henderson's contact value (1 - 7 phi/16)/(1 - phi)^2 [D. Henderson, Mol. Phys. 30,
+    971 (1975)]; chi0: the tracer limit of Jenkins & Mancini's binary-disk contact value
+    chi_ij = 1/(1-phi) + (9/16) phi/(1-phi)^2 sigma_i sigma_j M1/(sigma_ij M2) [J. T. Jenkins
+    and F. Mancini, J. Appl. Mech. 54, 27 (1987)], i.e. 1/(1-phi) + (9/8) omega/(1+omega)
+    phi/(1-phi)^2 (equal to chi at omega = 1).  R(phi) is not known for disks (Sec. II), so
+    lambda and lambda0 are inputs; and no tracer chemical potential consistent with chi0 is
+    at hand, so the mutual diffusion D (which needs d(mu0)/dphi and the phi-derivatives of
+    lambda, lambda0) is left out of the d = 2 scene.
+    """
+    chi2 = (1 - sp.Rational(7, 16) * phi) / (1 - phi) ** 2
+    chi02 = 1 / (1 - phi) + sp.Rational(9, 8) * omega / (1 + omega) * phi / (1 - phi) ** 2
+    return {
+        "chi": chi2,
+        "chi0": chi02,
+        "lam": lam,
+        "lam0_over_lam": LAM0 / lam,
+        "phi_dlnchi": UNDEFINED, "phi_dlnchi0": UNDEFINED, "phi_dlnR": UNDEFINED,
+        "phi_dlnlam": UNDEFINED, "phi_dlnlam0": UNDEFINED, "dpstar": UNDEFINED, "phi_dmu0": UNDEFINED,
+        "pstar": 1 + chi2 * phi * (1 + alpha),  # 3.15 with d = 2
+        "phi": phi,
+    }
+
+
+LAM0 = sp.Symbol("lam0", positive=True)
+
 # ------------------------------------------------------------------------ the model
-def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
-    """All steps of the model for a closure; returns a namespace with steps and outputs."""
+def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
+    """All steps of the model for a closure in dimension ``dim``; returns a namespace with
+    steps and outputs."""
+    d = sp.Integer(dim)  # noqa: F841  (shadows the module's d = 3 in the formulas below)
     steps: list = []
     S = {}
 
@@ -167,9 +202,9 @@ def build(closure: dict[str, sp.Expr]) -> SimpleNamespace:
     M0sym = pos("M0")
 
     def engine(e):
-        """An expression of derivations/collision.py in this model's symbols (d = 3); the
+        """An expression of derivations/collision.py in this model's symbols (d = dim); the
         factor M - 1 = -M0 is named so that no 1 - M is formed in floating point."""
-        e = sp.factor(collision.reduced(e, 3))
+        e = sp.factor(collision.reduced(e, dim))
         e = e.replace(lambda z: z.is_Add and sp.expand(z - (M - 1)) == 0, lambda z: -M0sym)
         return e.xreplace({collision.sbar: sbar_, collision.phi: closure["phi"]})
 
@@ -355,6 +390,23 @@ def general_scene() -> Scene:
     ns = build(general_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
     return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs)
+
+
+DISK_DOC = """Tracer diffusion coefficients of a moderately dense granular suspension of hard disks, d = 2.
+
+Outputs as the d = 3 scene except D* (no consistent tracer chemical potential for disks is
+at hand; see ``disk_closure``).  Inputs ``lam``, ``lam0``: the reduced drags lambda,
+lambda0 (gamma* = lam theta^(-1/2), gamma0* = lam0 theta^(-1/2)); R(phi) is not known for
+disks.  Contact values: Henderson (chi), Jenkins-Mancini tracer limit (chi0)."""
+
+
+def disk_scene() -> Scene:
+    ns = build(disk_closure(), dim=2)
+    inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0")] + [
+        Param(phi, 0.0, 0.8, doc="solid area fraction (2.9, d = 2); the contact values diverge at 1"),
+        PARAMS["lam"], PARAMS["lam0"]]
+    outputs = {k: v for k, v in ns.outputs.items() if k not in ("D_1", "D_2")}
+    return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, outputs)
 
 
 def dilute_scene() -> Scene:

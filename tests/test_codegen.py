@@ -10,7 +10,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 GEN = ROOT / "generated"
-MODULES = ["tracer_d3.py", "tracer_dilute_d3.py"]
+MODULES = ["tracer_d3.py", "tracer_dilute_d3.py", "tracer_d2.py"]
 
 
 @pytest.mark.parametrize("name", MODULES)
@@ -28,7 +28,7 @@ def test_imports_only_numpy(name):
 def test_runs_with_sympy_and_mpmath_unavailable():
     code = (
         "import sys; sys.modules['sympy'] = None; sys.modules['mpmath'] = None\n"
-        "from sonine_gen.generated import tracer_d3, tracer_dilute_d3\n"
+        "from sonine_gen.generated import tracer_d3, tracer_dilute_d3, tracer_d2\n"
         "import sonine_gen\n"
         "r = sonine_gen.evaluate(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1)\n"
         "assert 0 < r['D0_2'] < 1\n"
@@ -39,7 +39,7 @@ def test_runs_with_sympy_and_mpmath_unavailable():
     assert res.stdout.strip() == "ok"
 
 
-@pytest.mark.parametrize("name", MODULES + ["tracer_d3.tex", "tracer_dilute_d3.tex"])
+@pytest.mark.parametrize("name", MODULES + [m.replace(".py", ".tex") for m in MODULES])
 def test_header_names_the_producer(name):
     head = (GEN / name).read_text().splitlines()[:5]
     assert any("GENERATED FILE - DO NOT EDIT" in line for line in head)

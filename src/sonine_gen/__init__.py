@@ -9,6 +9,7 @@ scene, inputs mu, omega, alpha, alpha0, lam).  Both import only numpy.
 import numpy as np
 
 from .generated import tracer_d3 as _general
+from .generated import tracer_d2 as _disks
 from .generated import tracer_dilute_d3 as _dilute
 
 __version__ = "0.1.0"
@@ -61,4 +62,11 @@ def evaluate_dilute(mu, omega, alpha, alpha0, lam):
     return _dilute.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, lam=lam)
 
 
-__all__ = ["evaluate", "evaluate_dilute", "OUTPUT_KEYS", "__version__"]
+def evaluate_disks(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Hard disks (d = 2), see :mod:`sonine_gen.generated.tracer_d2`: inputs as the d = 3
+    scene but the reduced drags ``lam``, ``lam0`` instead of T_ex* (R(phi) is not known for
+    disks), ``phi`` in (0, 0.8); all keys except ``D_1``, ``D_2``."""
+    return _disks.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, lam=lam, lam0=lam0)
+
+
+__all__ = ["evaluate", "evaluate_dilute", "evaluate_disks", "OUTPUT_KEYS", "__version__"]

@@ -108,8 +108,9 @@ class Scene:
                 raise ValueError(f"{self.name}: output {k} uses undefined {unknown}")
 
     def pruned(self) -> "Scene":
-        """Fold numeric definitions and aliases into their users; drop steps no output needs."""
-        self.check()
+        """Fold numeric definitions and aliases into their users; drop steps no output needs.
+        Only the kept steps must be well defined (a closure may leave quantities undefined
+        that the scene's outputs do not use)."""
         consts: dict[sp.Symbol, sp.Expr] = {}
         steps: list[Step] = []
         for s in self.steps:

@@ -30,6 +30,7 @@ LATEX_NAMES = {
     "phi": r"\phi",
     "tex": r"T_\mathrm{ex}^*",
     "lam": r"\lambda",
+    "lam0": r"\lambda_0",
     "theta": r"\theta",
     "tau0": r"\tau_0",
 }

@@ -1,0 +1,358 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen) from the scene "tracer_d2" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Tracer diffusion coefficients of a moderately dense granular suspension of hard disks, d = 2.
+
+Outputs as the d = 3 scene except D* (no consistent tracer chemical potential for disks is
+at hand; see ``disk_closure``).  Inputs ``lam``, ``lam0``: the reduced drags lambda,
+lambda0 (gamma* = lam theta^(-1/2), gamma0* = lam0 theta^(-1/2)); R(phi) is not known for
+disks.  Contact values: Henderson (chi), Jenkins-Mancini tracer limit (chi0).
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
+* ``phi`` in (0.0, 0.8): solid area fraction (2.9, d = 2); the contact values diverge at 1
+* ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
+* ``lam0`` in (0.0, inf): lambda0 of 3.10b, the tracer's reduced drag at theta = 1 (gamma0* = lambda0 theta^(-1/2))
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'tracer_d2'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 670  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'phi': (0.0, 0.8, True, True, '(0.0, 0.8)'),
+    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'lam0': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """All outputs of the scene 'tracer_d2' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'lam': lam, 'lam0': lam0})
+    mu = _args['mu']
+    omega = _args['omega']
+    alpha = _args['alpha']
+    alpha0 = _args['alpha0']
+    phi = _args['phi']
+    lam = _args['lam']
+    lam0 = _args['lam0']
+    _c0_0 = (mu + 1)**(-1.0)
+    M = _c0_0
+    M0 = _c0_0*mu
+    _c0_1 = 1 - phi
+    _c0_2 = _c0_1**(-2.0)
+    _c0_3 = _c0_2*(1 - 7/16*phi)
+    chi = _c0_3  # 5.1
+    chi0 = (9/8)*_c0_2*omega*phi/(omega + 1) + _c0_1**(-1.0)  # 5.2
+    pstar = _c0_3*phi*(alpha + 1) + 1  # 3.15
+    zeta = (1/2)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*chi*(1 - alpha**2)  # 2.17
+    eps = (1/2)*zeta/lam  # 2.20.1
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
+    theta = (u_theta + 1)**(-2.0)  # 2.18
+    gamma = lam/numpy.sqrt(theta)
+    # tau0: root of its residual (2.29); the temperature ratio T0/T
+    def _residual_tau0(tau0):
+        _r2_0 = 1/numpy.sqrt(theta)
+        _r2_1 = numpy.sqrt(numpy.pi)
+        _r2_2 = alpha0 + 1
+        _r2_3 = (1/2)*omega + 1/2
+        _r2_4 = M*alpha0
+        _r2_5 = mu/tau0
+        _r2_6 = M*_r2_1*_r2_2*_r2_3*chi0*(M*_r2_5 + M + _r2_4*_r2_5 + _r2_4 - 2)
+        _r2_7 = numpy.sqrt(mu)
+        _r2_8 = _r2_7**(-1.0)
+        _r2_9 = numpy.sqrt(_r2_5 + 1)
+        _r2_10 = _r2_8*_r2_9*tau0**(3/2)
+        _r2_11 = mu/tau0**2
+        _r2_12 = numpy.sqrt(tau0)
+        return 2*_r2_0*lam0*(tau0 - 1/theta) - _r2_10*_r2_6, -M*_r2_1*_r2_10*_r2_2*_r2_3*chi0*(-M*_r2_11 - _r2_11*_r2_4) + 2*_r2_0*lam0 - 3/2*_r2_12*_r2_6*_r2_8*_r2_9 + (1/2)*_r2_6*_r2_7/(_r2_12*_r2_9)
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
+    _c2_0 = tau0**(-1.0)
+    beta = _c2_0*mu  # 2.28
+    gamma0 = lam0/numpy.sqrt(theta)
+    _c2_1 = M*beta
+    _c2_2 = M*alpha0
+    _c2_3 = _c2_2*beta
+    _c2_4 = M + _c2_2
+    _c2_5 = _c2_1 + _c2_3 + _c2_4
+    _c2_6 = _c2_5 - 2
+    _c2_7 = beta + 1
+    _c2_8 = numpy.sqrt(_c2_7)
+    _c2_9 = numpy.sqrt(numpy.pi)
+    _c2_10 = (1/2)*omega + 1/2
+    _c2_11 = alpha0 + 1
+    _c2_12 = _c2_11*chi0
+    _c2_13 = _c2_10*_c2_12
+    _c2_14 = _c2_13*_c2_9
+    _c2_15 = M/numpy.sqrt(beta)
+    _c2_16 = _c2_14*_c2_15
+    _c2_17 = _c2_16*_c2_8
+    zeta0 = -_c2_17*_c2_6  # 2.25
+    _c2_18 = _c2_8**(-1.0)
+    _c2_19 = (1/2)*_c2_9
+    _c2_20 = _c2_13*_c2_18*_c2_19
+    _c2_21 = _c2_15*_c2_20
+    beta_dzeta0 = beta*((1/2)*M*_c2_10*_c2_11*_c2_6*_c2_8*_c2_9*chi0/beta**(3/2) - _c2_17*_c2_4 - _c2_21*_c2_6)
+    nu1 = _c2_17  # b3
+    nu2 = _c2_21  # b4
+    _c2_22 = M**2
+    _c2_23 = M0**(-1.0)
+    _c2_24 = _c2_22*_c2_23*beta**(5/2)
+    nu3 = -_c2_20*_c2_24  # b5
+    _c2_25 = _c2_7**(-3/2)
+    _c2_26 = 12*_c2_22
+    _c2_27 = beta**2
+    _c2_28 = 24*_c2_27
+    _c2_29 = 30*_c2_27
+    _c2_30 = 24*_c2_22
+    _c2_31 = _c2_30*beta
+    _c2_32 = _c2_22*alpha0
+    _c2_33 = _c2_32*beta
+    _c2_34 = alpha0**2
+    _c2_35 = _c2_26*_c2_34
+    nu4 = (1/8)*_c2_16*_c2_25*(-M*_c2_29 - 39*M - 69*_c2_1 - _c2_2*_c2_29 - 39*_c2_2 + _c2_26*_c2_27 + _c2_26 + _c2_27*_c2_35 + _c2_28*_c2_32 + _c2_28 - 69*_c2_3 + _c2_30*alpha0 + _c2_31*_c2_34 + _c2_31 + 48*_c2_33 + _c2_35 + 68*beta + 41)  # b11
+    _c2_36 = 8*beta
+    _c2_37 = 4*_c2_22
+    _c2_38 = 4*M
+    _c2_39 = 8*_c2_32
+    _c2_40 = _c2_22*_c2_36
+    _c2_41 = 4*_c2_2
+    _c2_42 = _c2_34*_c2_37
+    nu5 = (1/4)*_c2_16*_c2_18*(-13*M - 17*_c2_1 - 13*_c2_2 + _c2_27*_c2_37 - _c2_27*_c2_38 + _c2_27*_c2_39 - _c2_27*_c2_41 + _c2_27*_c2_42 - 17*_c2_3 + 16*_c2_33 + _c2_34*_c2_40 + _c2_36 + _c2_37 + _c2_39 + _c2_40 + _c2_42 + 11)  # b12
+    nu6 = -3/8*_c2_14*_c2_24*_c2_25*(_c2_5 - 1)*(4*_c2_1 + 4*_c2_3 + _c2_38 + _c2_41 + 1)  # b13
+    _c2_43 = tau0*theta
+    _c2_44 = theta**5
+    _c2_45 = theta**(11/2)
+    Delta_theta0 = -theta**3*(-_c2_43*lam + 3*lam*tau0 + lam0*tau0*theta - 3*lam0)/(-_c2_44*lam - 2*_c2_44*lam0 + _c2_45*beta_dzeta0 - _c2_45*zeta0 + 3*lam*theta**4)  # d4
+    _c2_46 = alpha + 1
+    nu_kappa = numpy.sqrt(2)*_c2_19*_c2_46*chi*(19/8 - 15/8*alpha)  # a7
+    a_star = ((3/8)*_c2_46**2*chi*phi*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
+    L11 = gamma0 + nu1
+    _c2_47 = tau0**2
+    L12 = _c2_47*nu2
+    _c2_48 = M0**(-2.0)
+    _c2_49 = 2/theta
+    L21 = _c2_0*_c2_22*_c2_27*_c2_48*_c2_49*gamma0*(_c2_43 - 1) + nu5/_c2_47  # b15
+    L22 = 3*gamma0 + nu4
+    shift_T = _c2_49*gamma + (1/2)*zeta
+    _c2_50 = _c2_10**2*phi
+    _c2_51 = Delta_theta0*_c2_1*theta - M + 1
+    X1 = 2*M0*_c2_12*_c2_50 - mu*pstar + _c2_51/(M*beta)  # b16
+    X2 = (3/2)*M**3*_c2_11**2*_c2_23*_c2_27*_c2_50*chi0*(2*M + 2*_c2_1 + 2*_c2_2 + 2*_c2_3 - 3) + _c2_1*_c2_48*_c2_51  # b17
+    DT_1 = X1/(L11 - shift_T)  # 4.11
+    _c2_52 = L12*L21
+    DT_2 = (-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_47*a_star*nu3 - X1*shift_T + _c2_47*a_star*nu3*shift_T)/(L11*L22 - L11*shift_T - L22*shift_T - _c2_52 + shift_T**2)  # b18
+    _c2_53 = L11**(-1.0)
+    D0_1 = _c2_53*tau0  # 4.12
+    _c2_54 = (L11*L22 - _c2_52)**(-1.0)
+    D0_2 = L22*_c2_54*tau0  # b20
+    DU_1 = _c2_53*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_54*(-L22*gamma + L22*gamma0)  # b25
+    _out = {
+        'theta': theta,
+        'tau0': tau0,
+        'gamma': gamma,
+        'gamma0': gamma0,
+        'zeta': zeta,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'DT_1': DT_1,
+        'DT_2': DT_2,
+        'DU_1': DU_1,
+        'DU_2': DU_2,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['theta']
+
+
+def tau0(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['tau0']
+
+
+def gamma(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['gamma']
+
+
+def gamma0(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['gamma0']
+
+
+def zeta(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['zeta']
+
+
+def zeta0(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['zeta0']
+
+
+def nu1(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu1']
+
+
+def nu2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu2']
+
+
+def nu3(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu3']
+
+
+def nu4(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu4']
+
+
+def nu5(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu5']
+
+
+def nu6(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu6']
+
+
+def D0_1(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['D0_1']
+
+
+def D0_2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['D0_2']
+
+
+def DT_1(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DT_1']
+
+
+def DT_2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DT_2']
+
+
+def DU_1(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DU_1']
+
+
+def DU_2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DU_2']
