@@ -94,3 +94,25 @@ def test_evaluate_order_keys_and_validation():
     assert out["D0_4"] == pytest.approx(out["D0_2"], rel=1e-4)
     with pytest.raises(ValueError, match="^order must be an integer"):
         sonine_gen.evaluate(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1, order=0)
+
+
+def test_float64_orders_against_exact_engine_at_N8():
+    """D0*[1..8] by float64 quadrature against the exact moment engine solved at 40 digits
+    (sonine_gen.higher_order.d0_orders_mp): agreement to 1e-12 (measured: ~1e-14)."""
+    p = POINTS[0]
+    g = sonine_gen.evaluate(**p)
+    st = dict(mu=p["mu"], omega=p["omega"], alpha0=p["alpha0"], tau0=float(g["tau0"]), theta=float(g["theta"]),
+              gamma0=float(g["gamma0"]), chi0=float(chi0_of(p["phi"], p["omega"])))
+    exact = H.d0_orders_mp(8, **st)
+    fast = H.d0_orders(8, **st)
+    assert max(abs(fast[i] / float(exact[i]) - 1) for i in range(8)) <= 1e-12
+
+
+def test_self_diffusion_of_elastic_hard_spheres():
+    """Mechanically equivalent, elastic, no bath: D[2]/D[1] = 59/58 (4.18 at mu = 1) and the
+    higher orders increase monotonically, converging fast (Chapman-Cowling: ~1.02)."""
+    v = H.d0_orders(8, mu=1.0, omega=1.0, alpha0=1.0, tau0=1.0, theta=1.0, gamma0=0.0, chi0=1.0)
+    ratio = v / v[0]
+    assert ratio[1] == pytest.approx(59 / 58, rel=1e-12)
+    assert np.all(np.diff(ratio) > 0)
+    assert abs(ratio[-1] - ratio[-2]) < 1e-5 and 1.018 < ratio[-1] < 1.021

@@ -135,3 +135,34 @@ def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -
         e0[0] = 1.0
         out.append(tau0 * 3 * T0 / m0 * np.linalg.solve(Rn, e0)[0])
     return np.array(out)
+
+
+def d0_orders_mp(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, dps: int = 40):
+    """High-precision reference of :func:`d0_orders`: collision matrix by the exact moment
+    engine (``moments.laguerre_collision_matrix``), Fokker-Planck matrices exact, systems
+    solved with mpmath at ``dps`` digits.  The state (tau0, theta, gamma0, chi0) is taken as
+    given (exact binary values of the floats)."""
+    import mpmath as mp
+
+    from .moments import laguerre_collision_matrix
+
+    mu_q, tau_q = sp.Rational(mu), sp.Rational(tau0)
+    with mp.workdps(dps):
+        J = laguerre_collision_matrix(N, mu_q, tau_q, sp.Rational(alpha0), dps=dps)
+        a0 = mu_q / (2 * tau_q)
+        R = mp.matrix(N, N)
+        sbar = (1 + mp.mpf(omega)) / 2
+        for k in range(N):
+            h = sonine(k, a0 * v2).subs(d_sym, 3)
+            hp, hpp = sp.diff(h, v2), sp.diff(h, v2, 2)
+            for l_ in range(N):
+                p = sonine(l_, a0 * v2).subs(d_sym, 3)
+                Dkl = maxwell_moment(p * (2 * v2 * hp + h) * v2, a0).subs(d_sym, 3)
+                Fkl = -maxwell_moment(p * (10 * hp + 4 * v2 * hpp) * v2, a0).subs(d_sym, 3) / mu_q
+                fp = mp.mpf(sp.N(Dkl, dps + 10)) + mp.mpf(sp.N(Fkl, dps + 10)) / mp.mpf(theta)
+                R[k, l_] = mp.mpf(gamma0) * fp - mp.mpf(chi0) * sbar**2 * J[k, l_] / mp.sqrt(2)
+        out = []
+        for n in range(1, N + 1):
+            x = mp.lu_solve(R[:n, :n], mp.matrix([1] + [0] * (n - 1)))
+            out.append(mp.mpf(tau0) * 3 * mp.mpf(tau0) / mp.mpf(mu) * x[0])
+        return out

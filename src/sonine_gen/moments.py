@@ -202,3 +202,82 @@ def sonine(k: int, xarg) -> sp.Expr:
     unknowns f0M L_k(m0 V^2/2T0) V."""
     return sp.expand(sum((-1) ** j * sp.expand_func(sp.binomial(k + d / 2, k - j)) * xarg**j / sp.factorial(j)
                          for j in range(k + 1)))
+
+
+def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40):
+    """J_kl = int L_k(x1) V1 . J0[f0M L_l V, fM] (unit densities, chi0 = sbar = 1, m = T = 1,
+    m0 = mu, T0 = tau0, x = m0 V^2/2T0) for k, l < N, as an mpmath matrix at ``dps`` digits.
+
+    The same three steps as :func:`pair_moment`, but with the parameters as exact rationals
+    and the polynomial held in a sparse ring over QQ (``sympy.polys.rings``), which keeps
+    N = 8 (polynomials of degree 32 in five invariants) to seconds.  Used as the
+    high-precision reference of the N-th Sonine approximation."""
+    import mpmath as mp
+    from sympy.polys.domains import QQ
+    from sympy.polys.rings import ring
+
+    R_, r_, x_, y_, g2_, w_ = ring("r,x,y,g2,w", QQ)
+    mu, tau0, alpha0 = (sp.Rational(v) for v in (mu, tau0, alpha0))
+    a0, a = mu / (2 * tau0), sp.Rational(1, 2)
+    A, b = a0 + a, a0 * a / (a0 + a)
+    k1, q = QQ.convert(a / A), QQ.convert((1 + alpha0) / (1 + mu))
+    v1sq = r_ + 2 * k1 * x_ + k1**2 * g2_
+    v1s = y_ + k1 * w_  # V1 . s
+    dot = v1sq - q * w_ * v1s  # V1 . V1'
+    v1psq = v1sq - 2 * q * w_ * v1s + q**2 * w_**2
+    xs = sp.Symbol("xs")
+    coeffs = [[QQ.convert(c) for c in reversed(sp.Poly(sonine(k, xs).subs(d, dim), xs).all_coeffs())] for k in range(N)]
+
+    def horner(cs, X):
+        acc = R_(0)
+        for c in reversed(cs):
+            acc = acc * X + c
+        return acc
+
+    a0q = QQ.convert(a0)
+    L1 = [horner(cs, a0q * v1sq) for cs in coeffs]
+    L1p = [horner(cs, a0q * v1psq) for cs in coeffs]
+    with mp.workdps(dps):
+        def mpq(v):
+            return mp.mpf(int(sp.Rational(v).p)) / int(sp.Rational(v).q)
+
+        Am, bm, D = mpq(A), mpq(b), mp.mpf(dim)
+        gcache, acache = {}, {}
+
+        def gauss(m_, k, l_):  # int d^dG exp(-A G^2) r^m x^k y^l -> {(i, j): coefficient of g2^i w^j}
+            key = (m_, k, l_)
+            if key not in gcache:
+                out = {}
+                if (k + l_) % 2 == 0:
+                    n = (k + l_) // 2
+                    for j in range(min(k, l_) + 1):
+                        if (k - j) % 2 or (l_ - j) % 2:
+                            continue
+                        i, h = (k - j) // 2, (l_ - j) // 2
+                        c = (mp.factorial(k) * mp.factorial(l_) * mp.mpf(2) ** j / 4**n
+                             / (mp.factorial(i) * mp.factorial(j) * mp.factorial(h)))
+                        p = D / 2 + n
+                        out[(i, j)] = out.get((i, j), 0) + c * mp.pi ** (D / 2) * mp.rf(p, m_) * Am ** (-p - m_)
+                gcache[key] = out
+            return gcache[key]
+
+        def angrad(i, j):  # angular(j) * radial(2i + j, b)
+            if (i, j) not in acache:
+                n = 2 * i + j
+                omega_d = 2 * mp.pi ** (D / 2) / mp.gamma(D / 2)
+                acache[(i, j)] = (mp.pi ** ((D - 1) / 2) * mp.gamma(mp.mpf(j + 1) / 2) / mp.gamma((j + D) / 2)
+                                  * omega_d * mp.gamma((n + D) / 2) / (2 * bm ** ((n + D) / 2)))
+            return acache[(i, j)]
+
+        norm = (mpq(a0) / mp.pi) ** (D / 2) * (mpq(a) / mp.pi) ** (D / 2)
+        J = mp.matrix(N, N)
+        for k in range(N):
+            for l_ in range(N):
+                F = L1[l_] * (L1p[k] * dot - L1[k] * v1sq) * w_
+                tot = mp.mpf(0)
+                for (em, ek, el, eg, ew), c in F.items():
+                    cm = mp.mpf(int(c.numerator)) / int(c.denominator)
+                    for (i, j), gc in gauss(em, ek, el).items():
+                        tot += cm * gc * angrad(eg + i, ew + j)
+                J[k, l_] = tot * norm
+        return J
