@@ -28,7 +28,7 @@ Single-species moments (Fokker-Planck terms, source terms) are item 4 alone.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import reduce
+from functools import lru_cache, reduce
 
 import sympy as sp
 
@@ -123,24 +123,33 @@ def _rising(p, m):
     return reduce(lambda acc, i: acc * (p + i), range(m), sp.Integer(1))
 
 
+@lru_cache(maxsize=None)
+def _wick_terms(k: int, l_: int) -> tuple:
+    """k! l! [t1^k t2^l] exp((t1^2 g2 + 2 t1 t2 w + t2^2)/(4A)) as ((i, j, n, c), ...):
+    terms c g2^i w^j (4A)^0 with the power A^-n, n = (k+l)/2 (Wick's theorem for
+    <(G.g)^k (G.s)^l>)."""
+    if (k + l_) % 2:
+        return ()
+    n = (k + l_) // 2
+    out = []
+    for j in range(min(k, l_) + 1):
+        if (k - j) % 2 or (l_ - j) % 2:
+            continue
+        i, h = (k - j) // 2, (l_ - j) // 2
+        c = sp.factorial(k) * sp.factorial(l_) * sp.Integer(2) ** j / (
+            4**n * sp.factorial(i) * sp.factorial(j) * sp.factorial(h))
+        out.append((i, j, n, sp.Rational(c)))
+    return tuple(out)
+
+
 def _gauss_G(poly: sp.Poly, A) -> sp.Expr:
-    """int d^dG exp(-A G^2) * poly(r, x, y; g2, w) as an expression in g2, w."""
+    """int d^dG exp(-A G^2) * poly(r, x, y; g2, w) as an expression in g2, w:
+    (pi/A)^(d/2) A^-n from the generating function, then (-d/dA)^m for r^m = (G^2)^m."""
     out = 0
     for (m_, k, l_), coeff in poly.terms():
-        if (k + l_) % 2:
-            continue
-        n = (k + l_) // 2
-        # k! l! [t1^k t2^l] exp((t1^2 g2 + 2 t1 t2 w + t2^2)/(4A)), times (pi/A)^(d/2)
-        c = 0
-        for j in range(min(k, l_) + 1):
-            if (k - j) % 2 or (l_ - j) % 2:
-                continue
-            i, h = (k - j) // 2, (l_ - j) // 2
-            c += g2**i * (2 * w) ** j / (sp.factorial(i) * sp.factorial(j) * sp.factorial(h))
-        c *= sp.factorial(k) * sp.factorial(l_) / 4**n
-        # (pi/A)^(d/2) A^-n, then (-d/dA)^m
-        p = d / 2 + n
-        out += coeff * c * sp.pi ** (d / 2) * _rising(p, m_) * A ** (-p - m_)
+        for i, j, n, c in _wick_terms(k, l_):
+            p = d / 2 + n
+            out += coeff * c * g2**i * w**j * sp.pi ** (d / 2) * _rising(p, m_) * A ** (-p - m_)
     return out
 
 
@@ -248,16 +257,9 @@ def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: in
             key = (m_, k, l_)
             if key not in gcache:
                 out = {}
-                if (k + l_) % 2 == 0:
-                    n = (k + l_) // 2
-                    for j in range(min(k, l_) + 1):
-                        if (k - j) % 2 or (l_ - j) % 2:
-                            continue
-                        i, h = (k - j) // 2, (l_ - j) // 2
-                        c = (mp.factorial(k) * mp.factorial(l_) * mp.mpf(2) ** j / 4**n
-                             / (mp.factorial(i) * mp.factorial(j) * mp.factorial(h)))
-                        p = D / 2 + n
-                        out[(i, j)] = out.get((i, j), 0) + c * mp.pi ** (D / 2) * mp.rf(p, m_) * Am ** (-p - m_)
+                for i, j, n, c in _wick_terms(k, l_):
+                    p = D / 2 + n
+                    out[(i, j)] = out.get((i, j), 0) + mpq(c) * mp.pi ** (D / 2) * mp.rf(p, m_) * Am ** (-p - m_)
                 gcache[key] = out
             return gcache[key]
 
