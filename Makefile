@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits clean-venv
 
 all: generated
 
@@ -38,6 +38,10 @@ bench: generated
 
 accuracy: generated
 	$(PY) benchmarks/accuracy.py
+
+# the paper's limiting closed forms, parsed from its LaTeX, against the model (exit 1 on FAIL)
+limits: generated
+	$(PY) derivations/limits_table.py
 
 # N-th Sonine convergence table and chart (docs/convergence.md), about 2 minutes
 convergence: generated

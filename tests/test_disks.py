@@ -8,7 +8,7 @@ import sonine_gen
 from sonine_gen.generated import tracer_d2
 
 from _model import ROOT  # noqa: F401  (derivations/ on the path)
-from _scene_mp import evaluate_scene
+from sonine_gen.scene_mp import evaluate_scene
 
 import model
 

@@ -3,7 +3,8 @@
 Independent of the code generator, the CSE and the float64 Newton solver: each Def is
 evaluated from its SymPy expression, each Root with ``mpmath.findroot`` started at the
 scene's own start point.  Used to check the generated modules of scenes that have no
-separate physics reference (d = 2).
+separate physics reference (d = 2), and to evaluate the paper's closed forms at the
+scene's own intermediate values (``make limits``).
 """
 
 import mpmath as mp
@@ -12,7 +13,9 @@ import sympy as sp
 from sonine_gen.scene import Def
 
 
-def evaluate_scene(scene, values: dict, dps: int = 40) -> dict:
+def evaluate_scene(scene, values: dict, dps: int = 40, *, intermediates: bool = False) -> dict:
+    """Outputs (and, with ``intermediates``, every step by name) at ``values`` (input name ->
+    number) as mpmath numbers."""
     scene = scene.pruned()
     with mp.workdps(dps):
         env = {p.symbol: mp.mpf(values[p.symbol.name]) for p in scene.inputs}
@@ -31,4 +34,6 @@ def evaluate_scene(scene, values: dict, dps: int = 40) -> dict:
         out = {}
         for k, e in scene.outputs.items():
             out[k] = sp.lambdify(list(env), e, modules="mpmath")(*env.values())
+        if intermediates:
+            out = {s.name: v for s, v in env.items()} | out
         return out
