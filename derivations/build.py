@@ -45,7 +45,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder (default generated/)")
     out = ap.parse_args(argv).out
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [("tracer_d3", model.general_scene), ("tracer_dilute_d3", model.dilute_scene), ("tracer_d2", model.disk_scene)]
+    jobs = [("tracer_d3", model.general_scene), ("tracer_dilute_d3", model.dilute_scene), ("tracer_d2", model.disk_scene),
+            ("limits_dilute_elastic_d3", model.dilute_elastic_scene),
+            ("limits_dilute_equivalent_d3", model.dilute_equivalent_scene)]
     changed = [write(out / "__init__.py", INIT)]
     for name, make_scene in tqdm(jobs, desc="scenes", unit="scene"):
         scene = make_scene()

@@ -413,3 +413,25 @@ def dilute_scene() -> Scene:
     ns = build(dilute_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "lam")]
     return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs)
+
+
+def dilute_elastic_scene() -> Scene:
+    """Dilute, elastic (alpha = alpha0 = 1): theta = tau0 = 1, checked symbolically."""
+    from sonine_gen.limits import restrict
+
+    base = dilute_scene()
+    return restrict(base, "limits_dilute_elastic_d3",
+                    "Dilute elastic limit (alpha = alpha0 = 1, phi -> 0 at fixed lambda), d = 3: theta = tau0 = 1;\n"
+                    "gamma* = lam, gamma0* = (omega/mu) lam.  4.18 (corrected, E4) and 4.19 in closed form.",
+                    {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, tau0: 1})
+
+
+def dilute_equivalent_scene() -> Scene:
+    """Dilute, mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha): tau0 = 1."""
+    from sonine_gen.limits import restrict
+
+    base = dilute_scene()
+    return restrict(base, "limits_dilute_equivalent_d3",
+                    "Dilute limit for a mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha), d = 3:\n"
+                    "tau0 = 1, gamma0* = gamma*; 4.16 and 4.17 in closed form.",
+                    {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})

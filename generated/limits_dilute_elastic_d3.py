@@ -1,0 +1,296 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen) from the scene "limits_dilute_elastic_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Dilute elastic limit (alpha = alpha0 = 1, phi -> 0 at fixed lambda), d = 3: theta = tau0 = 1;
+gamma* = lam, gamma0* = (omega/mu) lam.  4.18 (corrected, E4) and 4.19 in closed form.
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'limits_dilute_elastic_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 295  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega, lam):
+    """All outputs of the scene 'limits_dilute_elastic_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'lam': lam})
+    mu = _args['mu']
+    omega = _args['omega']
+    lam = _args['lam']
+    _c0_0 = mu + 1
+    _c0_1 = _c0_0**(-1.0)
+    M = _c0_1
+    M0 = _c0_1*mu
+    _c0_2 = mu**(-1.0)
+    lambda0 = _c0_2*lam*omega  # 3.10b
+    _c0_3 = M*mu
+    _c0_4 = M + _c0_3 - 1
+    _c0_5 = numpy.sqrt(_c0_0)
+    _c0_6 = numpy.sqrt(numpy.pi)
+    _c0_7 = _c0_6*(omega + 1)**2
+    _c0_8 = M*_c0_7/numpy.sqrt(mu)
+    _c0_9 = _c0_5*_c0_8
+    zeta0 = -4/3*_c0_4*_c0_9  # 2.25
+    _c0_10 = 2*_c0_3
+    _c0_11 = _c0_5**(-1.0)
+    _c0_12 = _c0_11*_c0_8
+    beta_dzeta0 = (2/3)*_c0_12*(-_c0_0*_c0_10 + _c0_0*_c0_4 - _c0_4*mu)
+    nu1 = (2/3)*_c0_9  # b3
+    nu2 = (1/3)*_c0_12  # b4
+    _c0_13 = M**2
+    _c0_14 = _c0_13*_c0_7*mu**(5/2)/M0
+    nu3 = -1/3*_c0_11*_c0_14  # b5
+    _c0_15 = _c0_0**(-3/2)
+    _c0_16 = 48*_c0_13
+    _c0_17 = mu**2
+    _c0_18 = M*_c0_17
+    _c0_19 = _c0_13*mu
+    nu4 = (1/15)*_c0_15*_c0_8*(-84*M + _c0_16*_c0_17 + _c0_16 + 30*_c0_17 - 66*_c0_18 + 96*_c0_19 - 150*_c0_3 + 82*mu + 49)  # b11
+    _c0_20 = 16*_c0_13
+    nu5 = (2/15)*_c0_12*(-28*M + _c0_17*_c0_20 - 10*_c0_18 + 32*_c0_19 + _c0_20 - 38*_c0_3 + 10*mu + 13)  # b12
+    nu6 = -1/5*_c0_14*_c0_15*(2*M + _c0_10 - 1)*(8*M + 8*_c0_3 + 1)  # b13
+    _c0_21 = -lam + lambda0
+    _c0_22 = 2*lam
+    Delta_theta0 = 2*_c0_21/(_c0_22 + beta_dzeta0 - 2*lambda0 - zeta0)  # d4
+    a_star = 15/(16*numpy.sqrt(2)*_c0_6 + 15*lam)  # a5
+    L11 = lambda0 + nu1
+    L22 = 3*lambda0 + nu4
+    shift_T = _c0_22
+    _c0_23 = -mu
+    X1 = Delta_theta0 - _c0_2 + _c0_23 + _c0_2/M  # b16
+    X2 = _c0_3*(Delta_theta0*_c0_3 - M + 1)/M0**2  # b17
+    DT_1 = X1/(L11 - shift_T)  # 4.11
+    _c0_24 = nu2*nu5
+    _c0_25 = L11*L22
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_24 - _c0_25 - shift_T**2)  # b18
+    _c0_26 = L11**(-1.0)
+    D0_1 = _c0_26  # 4.12
+    _c0_27 = L22/(-_c0_24 + _c0_25)
+    D0_2 = _c0_27  # b20
+    DU_1 = _c0_21*_c0_26  # 4.14
+    DU_2 = _c0_21*_c0_27  # b25
+    Y1_1 = _c0_23  # b21
+    Y1_2 = _c0_23  # b22.1
+    D_1 = Y1_1*_c0_26  # 4.13
+    D_2 = Y1_2*_c0_27  # b22
+    _out = {
+        'theta': 1,
+        'tau0': 1,
+        'gamma': lam,
+        'gamma0': lambda0,
+        'zeta': 0,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': DT_1,
+        'DT_2': DT_2,
+        'DU_1': DU_1,
+        'DU_2': DU_2,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega, lam):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['theta']
+
+
+def tau0(mu, omega, lam):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['tau0']
+
+
+def gamma(mu, omega, lam):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['gamma']
+
+
+def gamma0(mu, omega, lam):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['gamma0']
+
+
+def zeta(mu, omega, lam):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['zeta']
+
+
+def zeta0(mu, omega, lam):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['zeta0']
+
+
+def nu1(mu, omega, lam):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['nu1']
+
+
+def nu2(mu, omega, lam):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['nu2']
+
+
+def nu3(mu, omega, lam):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['nu3']
+
+
+def nu4(mu, omega, lam):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['nu4']
+
+
+def nu5(mu, omega, lam):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['nu5']
+
+
+def nu6(mu, omega, lam):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['nu6']
+
+
+def D0_1(mu, omega, lam):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['D0_1']
+
+
+def D0_2(mu, omega, lam):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['D0_2']
+
+
+def D_1(mu, omega, lam):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['D_1']
+
+
+def D_2(mu, omega, lam):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['D_2']
+
+
+def DT_1(mu, omega, lam):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['DT_1']
+
+
+def DT_2(mu, omega, lam):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['DT_2']
+
+
+def DU_1(mu, omega, lam):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['DU_1']
+
+
+def DU_2(mu, omega, lam):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['DU_2']

@@ -1,0 +1,290 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen) from the scene "limits_dilute_equivalent_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Dilute limit for a mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha), d = 3:
+tau0 = 1, gamma0* = gamma*; 4.16 and 4.17 in closed form.
+
+Inputs (valid ranges):
+
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'limits_dilute_equivalent_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 209  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(alpha, lam):
+    """All outputs of the scene 'limits_dilute_equivalent_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'alpha': alpha, 'lam': lam})
+    alpha = _args['alpha']
+    lam = _args['lam']
+    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(1 - alpha**2)  # 2.17
+    eps = (1/2)*zeta/lam  # 2.20.1
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
+    theta = (u_theta + 1)**(-2.0)  # 2.18
+    _c1_0 = lam/numpy.sqrt(theta)
+    gamma = _c1_0
+    gamma0 = _c1_0
+    _c1_1 = alpha**2
+    _c1_2 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)
+    _c1_3 = (2/3)*_c1_2
+    zeta0 = _c1_3*(1 - _c1_1)  # 2.25
+    _c1_4 = alpha + 1
+    nu1 = _c1_3*_c1_4  # b3
+    _c1_5 = (1/6)*_c1_2
+    nu2 = _c1_4*_c1_5  # b4
+    nu3 = -_c1_4*_c1_5  # b5
+    _c1_6 = _c1_2*_c1_4
+    nu4 = (1/60)*_c1_6*(12*_c1_1 - 51*alpha + 98)  # b11
+    nu5 = (1/15)*_c1_6*(4*_c1_1 - 11*alpha + 8)  # b12
+    nu6 = -1/20*_c1_6*alpha*(4*alpha + 5)  # b13
+    nu_kappa = -1/30*_c1_6*(33*alpha - 49)  # a7
+    _c1_7 = 2*gamma
+    a_star = 2/(_c1_7 + 2*nu_kappa - 3*zeta)  # a5
+    c_star = a_star*zeta/(3*gamma + nu_kappa)  # a6
+    L11 = gamma0 + nu1
+    _c1_8 = 2*gamma0
+    _c1_9 = theta**(-1.0)
+    L21 = -_c1_8*_c1_9 + _c1_8 + nu5  # b15
+    L22 = 3*gamma0 + nu4
+    shift_T = _c1_7*_c1_9 + (1/2)*zeta
+    _c1_10 = a_star*nu3
+    _c1_11 = a_star*nu6
+    _c1_12 = L21*nu2
+    _c1_13 = L11*L22
+    _c1_14 = (L11*shift_T + L22*shift_T + _c1_12 - _c1_13 - shift_T**2)**(-1.0)
+    DT_2 = _c1_14*(L22*_c1_10 - _c1_10*shift_T - _c1_11*nu2 + nu2)  # b18
+    a0_2 = _c1_14*(L11*a_star*nu6 - L11 - L21*_c1_10 - _c1_11*shift_T + shift_T)  # b22.3
+    _c1_15 = L11**(-1.0)
+    D0_1 = _c1_15  # 4.12
+    _c1_16 = (-_c1_12 + _c1_13)**(-1.0)
+    _c1_17 = L22*_c1_16
+    D0_2 = _c1_17  # b20
+    _c1_18 = -gamma + gamma0
+    DU_1 = _c1_15*_c1_18  # 4.14
+    DU_2 = _c1_17*_c1_18  # b25
+    Y1_2 = DT_2*zeta - 1  # b22.1
+    Y2_2 = a0_2*zeta  # b22.2
+    D_1 = -_c1_15  # 4.13
+    D_2 = _c1_16*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    _out = {
+        'theta': theta,
+        'tau0': 1,
+        'gamma': gamma,
+        'gamma0': gamma0,
+        'zeta': zeta,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': 0,
+        'DT_2': DT_2,
+        'DU_1': DU_1,
+        'DU_2': DU_2,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(alpha, lam):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['theta']
+
+
+def tau0(alpha, lam):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['tau0']
+
+
+def gamma(alpha, lam):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['gamma']
+
+
+def gamma0(alpha, lam):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['gamma0']
+
+
+def zeta(alpha, lam):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['zeta']
+
+
+def zeta0(alpha, lam):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['zeta0']
+
+
+def nu1(alpha, lam):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['nu1']
+
+
+def nu2(alpha, lam):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['nu2']
+
+
+def nu3(alpha, lam):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['nu3']
+
+
+def nu4(alpha, lam):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['nu4']
+
+
+def nu5(alpha, lam):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['nu5']
+
+
+def nu6(alpha, lam):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['nu6']
+
+
+def D0_1(alpha, lam):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D0_1']
+
+
+def D0_2(alpha, lam):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D0_2']
+
+
+def D_1(alpha, lam):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D_1']
+
+
+def D_2(alpha, lam):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D_2']
+
+
+def DT_1(alpha, lam):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['DT_1']
+
+
+def DT_2(alpha, lam):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['DT_2']
+
+
+def DU_1(alpha, lam):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['DU_1']
+
+
+def DU_2(alpha, lam):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['DU_2']
