@@ -116,3 +116,13 @@ def test_self_diffusion_of_elastic_hard_spheres():
     assert ratio[1] == pytest.approx(59 / 58, rel=1e-12)
     assert np.all(np.diff(ratio) > 0)
     assert abs(ratio[-1] - ratio[-2]) < 1e-5 and 1.018 < ratio[-1] < 1.021
+
+
+def test_cli_order():
+    import json
+    import subprocess
+    import sys
+    res = subprocess.run([sys.executable, "-m", "sonine_gen", "eval", "--order", "3", "--json"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    data = json.loads(res.stdout)
+    assert {"D0_3", "DU_3"} <= set(data) and abs(data["D0_3"] / data["D0_2"] - 1) < 1e-4
