@@ -47,7 +47,8 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     jobs = [("tracer_d3", model.general_scene), ("tracer_dilute_d3", model.dilute_scene), ("tracer_d2", model.disk_scene),
             ("limits_dilute_elastic_d3", model.dilute_elastic_scene),
-            ("limits_dilute_equivalent_d3", model.dilute_equivalent_scene)]
+            ("limits_dilute_equivalent_d3", model.dilute_equivalent_scene),
+            ("limits_elastic_bath_free_d3", model.elastic_bath_free_scene)]
     changed = [write(out / "__init__.py", INIT)]
     for name, make_scene in tqdm(jobs, desc="scenes", unit="scene"):
         scene = make_scene()

@@ -435,3 +435,15 @@ def dilute_equivalent_scene() -> Scene:
                     "Dilute limit for a mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha), d = 3:\n"
                     "tau0 = 1, gamma0* = gamma*; 4.16 and 4.17 in closed form.",
                     {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})
+
+
+def elastic_bath_free_scene() -> Scene:
+    """Dilute, elastic and without bath (lambda -> 0): the classical elastic hard-sphere
+    mixture in the tracer limit (Chapman-Cowling), theta = tau0 = 1, gamma* = gamma0* = 0."""
+    from sonine_gen.limits import restrict
+
+    base = dilute_elastic_scene()
+    return restrict(base, "limits_elastic_bath_free_d3",
+                    "Dilute elastic tracer without bath (lambda -> 0), d = 3: the classical elastic hard-sphere\n"
+                    "mixture; D0*[2]/D0*[1] = 1/(1 - 1/(30 mu^2 + 16 mu + 13)) (4.18 at gamma0* = 0).",
+                    {lam: 0})

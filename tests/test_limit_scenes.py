@@ -97,3 +97,17 @@ def test_limit_modules_match_their_parent():
         atol = 1e-12 if k.startswith(("DT", "DU")) else 1e-13 * np.abs(e["D0_1"]).max()  # exact zeros here
         assert np.allclose(c[k], e[k], rtol=1e-11, atol=atol), (k, c[k], e[k])
     assert set(EL._PARAMS) == {"mu", "omega", "lam"} and set(EQ._PARAMS) == {"alpha", "lam"}
+
+
+def test_elastic_bath_free_classical_results():
+    """The bath-free elastic dilute scene is the classical tracer in an elastic hard-sphere
+    gas: D0*[2]/D0*[1] = 1/(1 - 1/(30 mu^2 + 16 mu + 13)) exactly, -> 13/12 for the Lorentz
+    gas (mu -> 0) and -> 1 for the Rayleigh gas (mu -> oo), symbolically."""
+    scene = model.elastic_bath_free_scene()
+    mu = next(p.symbol for p in scene.inputs if p.symbol.name == "mu")
+    ratio = sp.simplify(_inline(scene, "D0_2") / _inline(scene, "D0_1"))
+    assert sp.simplify(ratio - 1 / (1 - 1 / (30 * mu**2 + 16 * mu + 13))) == 0
+    assert sp.limit(ratio, mu, 0) == sp.Rational(13, 12)
+    assert sp.limit(ratio, mu, sp.oo) == 1
+    assert {p.symbol.name for p in scene.inputs} == {"mu", "omega"}
+    assert _inline(scene, "gamma") == 0 and _inline(scene, "theta") == 1

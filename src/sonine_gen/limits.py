@@ -51,6 +51,6 @@ def restrict(scene: Scene, name: str, doc: str, fixed: dict, roots: dict | None 
             continue
         steps.append(Def(s.name, e, s.doc, s.label, s.latex))
     inputs = [p for p in scene.inputs if p.symbol not in fixed]
-    outputs = {k: v.xreplace(sub) for k, v in scene.outputs.items()}
+    outputs = {k: sp.sympify(v).xreplace(sub) for k, v in scene.outputs.items()}
     out = Scene(name, doc, inputs, steps, outputs)
     return out.pruned()

@@ -124,7 +124,7 @@ class Scene:
                 steps.append(
                     Root(s.name, s.residual.xreplace(consts), s.start.xreplace(consts), s.doc, s.label, s.latex)
                 )
-        outputs = {k: e.xreplace(consts) for k, e in self.outputs.items()}
+        outputs = {k: sp.sympify(e).xreplace(consts) for k, e in self.outputs.items()}
         needed: set[sp.Symbol] = set().union(*(e.free_symbols for e in outputs.values()))
         kept: list[Step] = []
         for s in reversed(steps):

@@ -1,0 +1,281 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen) from the scene "limits_elastic_bath_free_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Dilute elastic tracer without bath (lambda -> 0), d = 3: the classical elastic hard-sphere
+mixture; D0*[2]/D0*[1] = 1/(1 - 1/(30 mu^2 + 16 mu + 13)) (4.18 at gamma0* = 0).
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'limits_elastic_bath_free_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 230  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega):
+    """All outputs of the scene 'limits_elastic_bath_free_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega})
+    mu = _args['mu']
+    omega = _args['omega']
+    _c0_0 = mu + 1
+    _c0_1 = _c0_0**(-1.0)
+    M = _c0_1
+    M0 = _c0_1*mu
+    _c0_2 = M*mu
+    _c0_3 = M - 1
+    _c0_4 = numpy.sqrt(_c0_0)
+    _c0_5 = numpy.sqrt(numpy.pi)
+    _c0_6 = _c0_5*(omega + 1)**2
+    _c0_7 = M*_c0_6/numpy.sqrt(mu)
+    _c0_8 = _c0_4*_c0_7
+    zeta0 = -4/3*_c0_8*(_c0_2 + _c0_3)  # 2.25
+    nu1 = (2/3)*_c0_8  # b3
+    _c0_9 = _c0_4**(-1.0)
+    _c0_10 = (1/3)*_c0_9
+    nu2 = _c0_10*_c0_7  # b4
+    _c0_11 = M**2
+    _c0_12 = _c0_11*_c0_6*mu**(5/2)/M0
+    nu3 = -_c0_10*_c0_12  # b5
+    _c0_13 = _c0_0**(-3/2)
+    _c0_14 = 48*_c0_11
+    _c0_15 = mu**2
+    _c0_16 = M*_c0_15
+    _c0_17 = _c0_11*mu
+    nu4 = (1/15)*_c0_13*_c0_7*(-84*M + _c0_14*_c0_15 + _c0_14 + 30*_c0_15 - 66*_c0_16 + 96*_c0_17 - 150*_c0_2 + 82*mu + 49)  # b11
+    _c0_18 = 16*_c0_11
+    nu5 = (2/15)*_c0_7*_c0_9*(-28*M + _c0_15*_c0_18 - 10*_c0_16 + 32*_c0_17 + _c0_18 - 38*_c0_2 + 10*mu + 13)  # b12
+    nu6 = -1/5*_c0_12*_c0_13*(2*M + 2*_c0_2 - 1)*(8*M + 8*_c0_2 + 1)  # b13
+    _c0_19 = mu**(-1.0)
+    X1 = -_c0_19 - mu + _c0_19/M  # b16
+    X2 = -_c0_2*_c0_3/M0**2  # b17
+    _c0_20 = nu1**(-1.0)
+    DT_1 = X1*_c0_20  # 4.11
+    _c0_21 = (nu1*nu4 - nu2*nu5)**(-1.0)
+    _c0_22 = 15*numpy.sqrt(2)
+    DT_2 = (1/32)*_c0_21*(_c0_22*nu2*nu6 - _c0_22*nu3*nu4 + 32*_c0_5*(X1*nu4 - X2*nu2))/_c0_5  # b18
+    D0_1 = _c0_20  # 4.12
+    _c0_23 = _c0_21*nu4
+    D0_2 = _c0_23  # b20
+    _c0_24 = -mu
+    Y1_1 = _c0_24  # b21
+    Y1_2 = _c0_24  # b22.1
+    D_1 = Y1_1*_c0_20  # 4.13
+    D_2 = Y1_2*_c0_23  # b22
+    _out = {
+        'theta': 1,
+        'tau0': 1,
+        'gamma': 0,
+        'gamma0': 0,
+        'zeta': 0,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': DT_1,
+        'DT_2': DT_2,
+        'DU_1': 0,
+        'DU_2': 0,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['theta']
+
+
+def tau0(mu, omega):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['tau0']
+
+
+def gamma(mu, omega):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['gamma']
+
+
+def gamma0(mu, omega):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['gamma0']
+
+
+def zeta(mu, omega):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['zeta']
+
+
+def zeta0(mu, omega):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['zeta0']
+
+
+def nu1(mu, omega):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['nu1']
+
+
+def nu2(mu, omega):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['nu2']
+
+
+def nu3(mu, omega):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['nu3']
+
+
+def nu4(mu, omega):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['nu4']
+
+
+def nu5(mu, omega):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['nu5']
+
+
+def nu6(mu, omega):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['nu6']
+
+
+def D0_1(mu, omega):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['D0_1']
+
+
+def D0_2(mu, omega):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['D0_2']
+
+
+def D_1(mu, omega):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['D_1']
+
+
+def D_2(mu, omega):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['D_2']
+
+
+def DT_1(mu, omega):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['DT_1']
+
+
+def DT_2(mu, omega):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['DT_2']
+
+
+def DU_1(mu, omega):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['DU_1']
+
+
+def DU_2(mu, omega):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['DU_2']
