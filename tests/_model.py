@@ -21,9 +21,6 @@ def numeric_chain(ns, values: dict, targets) -> dict:
     """Evaluate the model's definitions in order from the given base ``values`` (symbol name
     -> number); names present in ``values`` override the model's definition."""
     known = {}
-    by_name = {}
-    for s in ns.steps:
-        by_name[s.name.name] = s.name
     env = {sp.Symbol(k, positive=True): v for k, v in values.items()}
     env |= {sp.Symbol(k, real=True): v for k, v in values.items()}
     for s in ns.steps:

@@ -30,6 +30,7 @@ import numpy as np
 import sympy as sp
 
 from .moments import d as d_sym, maxwell_moment, sonine, v2
+from .quadrature import _rules
 
 
 @lru_cache(maxsize=None)
@@ -82,18 +83,13 @@ def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, *, n_herm: i
     a0, a = m0 / (2 * T0), 0.5
     A, b = a0 + a, a0 * a / (a0 + a)
     M = 1.0 / (1.0 + mu)
-    xh, wh = np.polynomial.hermite.hermgauss(n_herm)
+    (xh, wh), (rr, wr), (c, wc), _ = _rules(n_herm, n_rad, n_cos, 1, r_max)
     G = np.stack(np.meshgrid(xh, xh, xh, indexing="ij"), -1).reshape(-1, 3) / math.sqrt(A)
     wG = np.prod(np.stack(np.meshgrid(wh, wh, wh, indexing="ij"), -1).reshape(-1, 3), axis=1)
     keep = wG > wG.max() * 1e-22  # nodes below this weight cannot matter at 1e-16
     G, wG = G[keep], wG[keep]
-    xr, wr = np.polynomial.legendre.leggauss(n_rad)
-    rr = 0.5 * r_max * (xr + 1.0)
-    wr = 0.5 * r_max * wr * rr**2 * np.exp(-(rr**2))
+    wr = wr * rr**2 * np.exp(-(rr**2))
     gmag = rr / math.sqrt(b)
-    xc, wc = np.polynomial.legendre.leggauss(n_cos)
-    c = 0.5 * (xc + 1.0)
-    wc = 0.5 * wc
     s = np.stack([np.sqrt(1 - c**2), np.zeros_like(c), c], -1)  # azimuth 0 (axial symmetry)
     # (g, s) grid
     gg = np.repeat(gmag, c.size)
