@@ -111,8 +111,17 @@ def phi_d(e: sp.Expr) -> sp.Expr:
 
 
 def phi_dln(e: sp.Expr) -> sp.Expr:
-    """phi * d ln(e)/d phi, with the logarithm expanded first so constant factors drop out."""
-    return sp.expand(phi * sp.diff(sp.expand_log(sp.log(e), force=True), phi))
+    """phi * d ln(e)/d phi.  The logarithm is expanded first, so constant factors drop out and
+    a power phi^k gives k; each remaining factor f contributes phi f'/f, left unexpanded (an
+    expanded rational function of chi0 or R0 is 20-60 times longer and no more accurate)."""
+    out = sp.Integer(0)
+    for t in sp.Add.make_args(sp.expand_log(sp.log(e), force=True)):
+        c, f = t.as_independent(phi, as_Add=False)
+        if isinstance(f, sp.log):
+            out += c * phi * sp.diff(f.args[0], phi) / f.args[0]
+        else:
+            out += phi * sp.diff(t, phi)
+    return out
 
 
 def general_closure() -> dict[str, sp.Expr]:
