@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits tex clean-venv
 
 all: generated
 
@@ -46,6 +46,10 @@ limits: generated
 # N-th Sonine convergence table and chart (docs/convergence.md), about 2 minutes
 convergence: generated
 	$(PY) derivations/convergence.py
+
+# formula sheet: generated/formulas.tex (committed) -> generated/formulas.pdf (not committed)
+tex: generated
+	$(PY) derivations/compile_sheet.py
 
 clean-venv:
 	rm -rf $(VENV)

@@ -19,12 +19,13 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
+import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 import model  # noqa: E402
-from sonine_gen import codegen  # noqa: E402
+from sonine_gen import codegen, sheet  # noqa: E402
 
-PRODUCER = "derivations/build.py (sonine_gen.codegen)"
+PRODUCER = "derivations/build.py (sonine_gen.codegen, sonine_gen.sheet)"
 INIT = '''"""Generated evaluators (see derivations/build.py). Import only numpy."""
 '''
 
@@ -45,15 +46,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder (default generated/)")
     out = ap.parse_args(argv).out
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [("tracer_d3", model.general_scene), ("tracer_dilute_d3", model.dilute_scene), ("tracer_d2", model.disk_scene),
-            ("limits_dilute_elastic_d3", model.dilute_elastic_scene),
-            ("limits_dilute_equivalent_d3", model.dilute_equivalent_scene),
-            ("limits_elastic_bath_free_d3", model.elastic_bath_free_scene)]
     changed = [write(out / "__init__.py", INIT)]
-    for name, make_scene in tqdm(jobs, desc="scenes", unit="scene"):
+    sh = sheet.Sheet()
+    for name, make_scene, title in tqdm(model.SCENES, desc="scenes", unit="scene"):
         scene = make_scene()
         changed.append(write(out / f"{name}.py", codegen.numpy_module(scene, PRODUCER)))
-        changed.append(write(out / f"{name}.tex", codegen.latex_document(scene, PRODUCER)))
+        head = codegen.HEADER.format(producer=PRODUCER, scene=name, sympy_version=sympy.__version__)
+        tex = "".join("%" + line.lstrip("#") + "\n" for line in head.splitlines()) + sh.section(scene, title)
+        changed.append(write(out / f"{name}.tex", tex))
+    head = codegen.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
+    changed.append(write(out / "formulas.tex", sheet.document(sh, [j[0] for j in model.SCENES], head)))
     print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
     return 0
 

@@ -110,39 +110,68 @@ def phi_d(e: sp.Expr) -> sp.Expr:
     return phi * sp.diff(e, phi)
 
 
-def phi_dln(e: sp.Expr) -> sp.Expr:
+def phi_dln(e: sp.Expr, chain: dict | None = None) -> sp.Expr:
     """phi * d ln(e)/d phi.  The logarithm is expanded first, so constant factors drop out and
     a power phi^k gives k; each remaining factor f contributes phi f'/f, left unexpanded (an
-    expanded rational function of chi0 or R0 is 20-60 times longer and no more accurate)."""
+    expanded rational function of chi0 or R0 is 20-60 times longer and no more accurate).
+    ``chain`` maps a symbol standing for a function of phi (R) to phi times its derivative."""
+    chain = chain or {}
+
+    def phi_d_total(f):
+        return phi * sp.diff(f, phi) + sum(sp.diff(f, s) * ds for s, ds in chain.items())
+
     out = sp.Integer(0)
     for t in sp.Add.make_args(sp.expand_log(sp.log(e), force=True)):
-        c, f = t.as_independent(phi, as_Add=False)
+        c, f = t.as_independent(phi, *chain, as_Add=False)
         if isinstance(f, sp.log):
-            out += c * phi * sp.diff(f.args[0], phi) / f.args[0]
+            out += c * phi_d_total(f.args[0]) / f.args[0]
         else:
-            out += phi * sp.diff(t, phi)
+            out += phi_d_total(t)
     return out
 
 
-def general_closure() -> dict[str, sp.Expr]:
-    """Closure quantities of the d = 3 suspension at finite density (inputs phi, tex)."""
-    return {
+R_sym, R0_sym = pos("R"), pos("R0")
+phi_dR_sym, phi_dR0_sym = real("phi_dR"), real("phi_dR0")
+
+
+def general_closure(named: bool = True) -> dict[str, sp.Expr]:
+    """Closure quantities of the d = 3 suspension at finite density (inputs phi, tex).
+
+    ``named``: the drag functions R, R0 (2.10, 2.21) and phi times their derivatives are
+    steps of their own (key ``_named``), and the rest is written in terms of them: the
+    formula sheet then shows lambda = ... R ... rather than R spelled out five times.
+    ``named=False`` gives everything explicitly in phi (what the dilute limit is taken of)."""
+    if named:
+        Rs, dRs = R_sym, phi_dR_sym
+        R0s = Rs + (Rs - 1) * (omega - 1) * (1 + (1 - a_e) * omega)  # 2.21, as R0fun_e
+        dR0s = sp.diff(R0s, Rs) * dRs + phi * sp.diff(R0s, phi)  # chain rule, R = R(phi)
+        named_steps = [(R_sym, Rfun_e, "2.10", "R"), (phi_dR_sym, phi_d(Rfun_e), "", r"\phi\partial_\phi R"),
+                       (R0_sym, R0s, "2.21", "R_0"), (phi_dR0_sym, dR0s, "", r"\phi\partial_\phi R_0")]
+        R0 = R0_sym
+        chain = {R_sym: phi_dR_sym, R0_sym: phi_dR0_sym}
+    else:
+        Rs, R0, chain, named_steps = Rfun_e, R0fun_e, {}, []
+    lam_n = lam_e / Rfun_e * Rs
+    out = {
         "chi": chi_e,
         "chi0": chi0_e,
-        "R": Rfun_e,
-        "R0": R0fun_e,
-        "lam": lam_e,
-        "lam0_over_lam": lam0_over_lam_e,
+        "R": Rs,
+        "R0": R0,
+        "lam": lam_n,
+        "lam0_over_lam": omega / mu * R0 / Rs,  # 3.10b
         "phi_dlnchi": phi_dln(chi_e),
         "phi_dlnchi0": phi_dln(chi0_e),
-        "phi_dlnR": phi_dln(Rfun_e),
-        "phi_dlnlam": phi_dln(lam_e),
-        "phi_dlnlam0": phi_dln(lam_e * lam0_over_lam_e),
+        "phi_dlnR": phi_dln(Rs, chain),
+        "phi_dlnlam": phi_dln(lam_n, chain),
+        "phi_dlnlam0": phi_dln(lam_n * omega / mu * R0 / Rs, chain),
         "pstar": pstar_e,
         "dpstar": pstar_e + phi_d(pstar_e),
         "phi_dmu0": phi_d(mu0T_e),
         "phi": phi,
     }
+    if named:
+        out["_named"] = named_steps
+    return out
 
 
 def dilute_closure() -> dict[str, sp.Expr]:
@@ -154,7 +183,7 @@ def dilute_closure() -> dict[str, sp.Expr]:
     phi dln(lambda)/dphi -> -1, which keeps phi*Delta_phi0 finite and non-zero.
     """
     out = {}
-    for k, e in general_closure().items():
+    for k, e in general_closure(named=False).items():
         if k == "lam":
             out[k] = lam
             continue
@@ -222,11 +251,16 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     M0 = define("M0", M0_, doc="m0/(m+m0)", latex="M_0", kind=pos)
     chi = define("chi", closure["chi"], "5.1", latex=r"\chi^{(0)}", kind=pos)
     chi0 = define("chi0", closure["chi0"], "5.2", latex=r"\chi_0^{(0)}", kind=pos)
+    for sym, e, label, tex_name in closure.get("_named", []):
+        define(sym.name, e, label, latex=tex_name, kind=pos if sym.is_positive else real)
     lam_ = define("lambda_", closure["lam"], "2.20", latex=r"\lambda", kind=pos)
     lam0 = define("lambda0", closure["lam0_over_lam"] * lam_, "3.10b", latex=r"\lambda_0", kind=pos)
     ph = closure["phi"]
-    phi_dlnchi = define("phi_dlnchi", closure["phi_dlnchi"], latex=r"\phi\partial_\phi\ln\chi^{(0)}")
-    phi_dlnchi0 = define("phi_dlnchi0", closure["phi_dlnchi0"], latex=r"\phi\partial_\phi\ln\chi_0^{(0)}")
+    named_chi = {closure["chi"]: chi, closure["chi0"]: chi0}  # phi chi'/chi: divide by the step
+    phi_dlnchi = define("phi_dlnchi", closure["phi_dlnchi"].xreplace(named_chi),
+                        latex=r"\phi\partial_\phi\ln\chi^{(0)}")
+    phi_dlnchi0 = define("phi_dlnchi0", closure["phi_dlnchi0"].xreplace(named_chi),
+                         latex=r"\phi\partial_\phi\ln\chi_0^{(0)}")
     phi_dlnR = define("phi_dlnR", closure["phi_dlnR"], latex=r"\phi\partial_\phi\ln R")
     phi_dlnlam = define("phi_dlnlam", closure["phi_dlnlam"], latex=r"\phi\partial_\phi\ln\lambda")
     phi_dlnlam0 = define("phi_dlnlam0", closure["phi_dlnlam0"], latex=r"\phi\partial_\phi\ln\lambda_0")
@@ -456,3 +490,16 @@ def elastic_bath_free_scene() -> Scene:
                     "Dilute elastic tracer without bath (lambda -> 0), d = 3: the classical elastic hard-sphere\n"
                     "mixture; D0*[2]/D0*[1] = 1/(1 - 1/(30 mu^2 + 16 mu + 13)) (4.18 at gamma0* = 0).",
                     {lam: 0})
+
+
+#: every generated scene: (file stem under generated/, scene factory, section title of the formula sheet)
+SCENES = [
+    ("tracer_d3", general_scene, "General scene: suspension at finite density, $d=3$"),
+    ("tracer_dilute_d3", dilute_scene, r"Dilute limit $\phi\to0$ at fixed $\lambda$, $d=3$"),
+    ("limits_dilute_elastic_d3", dilute_elastic_scene, r"Dilute and elastic: $\alpha=\alpha_0=1$"),
+    ("limits_dilute_equivalent_d3", dilute_equivalent_scene,
+     r"Dilute, mechanically equivalent: $\mu=\omega=1$, $\alpha_0=\alpha$"),
+    ("limits_elastic_bath_free_d3", elastic_bath_free_scene,
+     r"Dilute, elastic, bath-free: $\gamma^*,\gamma_0^*\to0$"),
+    ("tracer_d2", disk_scene, "Hard disks, $d=2$"),
+]

@@ -1,6 +1,6 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen) from the scene "tracer_d3" with SymPy 1.14.0.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "tracer_d3" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 
@@ -50,7 +50,7 @@ import numpy
 
 SCENE = 'tracer_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 1359  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 1149  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -152,39 +152,38 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
     _c0_16 = omega**2
     _c0_17 = _c0_16/_c0_11**2
     _c0_18 = _c0_15*_c0_17
-    _c0_19 = _c0_10*_c0_14 + 2*_c0_18*_c0_5 + _c0_7
-    chi0 = _c0_19  # 5.2
-    _c0_20 = numpy.sqrt(2)
-    _c0_21 = 10*_c0_7
-    _c0_22 = numpy.sqrt(phi)
-    _c0_23 = (3/2)*_c0_22 + 1
-    _c0_24 = _c0_21*phi + _c0_23*_c0_4
-    lambda_ = (1/12)*numpy.pi*_c0_20*_c0_24/(phi*numpy.sqrt(tex))  # 2.20
-    _c0_25 = _c0_24**(-1.0)
-    _c0_26 = _c0_24 - 1
-    _c0_27 = omega - 1
-    _c0_28 = _c0_27*(omega*(-1137/125*_c0_15 + (5669/500)*phi**3 + (133/50)*phi) + 1)
-    _c0_29 = _c0_24 + _c0_26*_c0_28
-    lambda0 = _c0_25*_c0_29*lambda_*omega/mu  # 3.10b
+    chi0 = _c0_10*_c0_14 + 2*_c0_18*_c0_5 + _c0_7  # 5.2
+    _c0_19 = 10*_c0_7
+    _c0_20 = numpy.sqrt(phi)
+    _c0_21 = (3/2)*_c0_20 + 1
+    R = _c0_19*phi + _c0_21*_c0_4  # 2.10
+    phi_dR = phi*(10*_c0_10 + _c0_19 - 3*_c0_21*_c0_8 + (3/4)*_c0_4/_c0_20)
+    _c0_22 = R - 1
+    _c0_23 = omega - 1
+    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*phi**3 + (133/50)*phi) + 1)
+    R0 = R + _c0_22*_c0_24  # 2.21
+    phi_dR0 = _c0_22*_c0_23*omega*phi*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + phi_dR*(_c0_24 + 1)
+    _c0_25 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_25/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_26 = R**(-1.0)
+    lambda0 = R0*_c0_26*lambda_*omega/mu  # 3.10b
     phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_7*phi
-    _c0_30 = 6*phi
-    _c0_31 = _c0_5*phi
-    _c0_32 = _c0_3**(-4.0)
-    phi_dlnchi0 = phi*(_c0_12*_c0_30*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_31 + 6*_c0_18*_c0_32 + _c0_9)/_c0_19
-    _c0_33 = 10*_c0_10 + _c0_21 - 3*_c0_23*_c0_8 + (3/4)*_c0_4/_c0_22
-    _c0_34 = _c0_25*_c0_33*phi
-    phi_dlnR = _c0_34
-    phi_dlnlam = _c0_34 - 1
-    phi_dlnlam0 = -1 + phi*(_c0_26*_c0_27*omega*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + _c0_28*_c0_33 + _c0_33)/_c0_29
-    _c0_35 = alpha + 1
-    _c0_36 = 2*_c0_35*_c0_6
-    _c0_37 = _c0_36*phi + 1
-    pstar = _c0_37  # 3.15
-    dpstar = _c0_37 + phi*(_c0_2*_c0_30*_c0_32*_c0_35 - _c0_31*_c0_35 + _c0_36)
-    _c0_38 = 2 - phi
-    _c0_39 = 3*_c0_15 - _c0_30 + 1
-    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_38*_c0_5*phi + _c0_38*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_31*(_c0_30 - 6) + 3*_c0_32*_c0_39*phi + _c0_39*_c0_5 - 2*_c0_7))  # 5.3
-    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_20*chi*(1 - alpha**2)  # 2.17
+    _c0_27 = 6*phi
+    _c0_28 = _c0_5*phi
+    _c0_29 = _c0_3**(-4.0)
+    phi_dlnchi0 = phi*(_c0_12*_c0_27*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_28 + 6*_c0_18*_c0_29 + _c0_9)/chi0
+    phi_dlnR = _c0_26*phi_dR
+    phi_dlnlam = _c0_26*phi_dR - 1
+    phi_dlnlam0 = -1 + phi_dR0/R0
+    _c0_30 = alpha + 1
+    _c0_31 = 2*_c0_30*_c0_6
+    _c0_32 = _c0_31*phi + 1
+    pstar = _c0_32  # 3.15
+    dpstar = _c0_32 + phi*(_c0_2*_c0_27*_c0_29*_c0_30 - _c0_28*_c0_30 + _c0_31)
+    _c0_33 = 2 - phi
+    _c0_34 = 3*_c0_15 - _c0_27 + 1
+    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_33*_c0_5*phi + _c0_33*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_28*(_c0_27 - 6) + 3*_c0_29*_c0_34*phi + _c0_34*_c0_5 - 2*_c0_7))  # 5.3
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_25*chi*(1 - alpha**2)  # 2.17
     eps = (1/2)*zeta/lambda_  # 2.20.1
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):

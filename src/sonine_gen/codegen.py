@@ -1,4 +1,4 @@
-"""Printers: a :class:`~sonine_gen.scene.Scene` to a numpy module and to LaTeX.
+"""Printer: a :class:`~sonine_gen.scene.Scene` to a numpy module (LaTeX: :mod:`sonine_gen.sheet`).
 
 The numpy module imports only numpy.  Consecutive definitions are grouped into blocks
 between the roots; each block goes through SymPy's common-subexpression elimination once,
@@ -225,34 +225,3 @@ def numpy_module(scene: Scene, producer: str) -> str:
         lines.append(f"{ind}return evaluate({sig})[{k!r}]")
     lines.append("")
     return "\n".join(lines)
-
-
-def latex_document(scene: Scene, producer: str) -> str:
-    """The scene's definitions in reading order, one equation each (paper notation)."""
-    from .symbols import LATEX_NAMES
-
-    scene = scene.pruned()
-    symnames = {s.name: s.latex for s in scene.steps if s.latex}
-    for p in scene.inputs:
-        symnames[p.symbol] = LATEX_NAMES.get(p.symbol.name, p.symbol.name)
-    header = HEADER.format(producer=producer, scene=scene.name, sympy_version=sp.__version__)
-    out = ["%" + line.lstrip("#") for line in header.splitlines()]
-    out += [
-        r"\documentclass{article}",
-        r"\usepackage{amsmath,amssymb}",
-        r"\usepackage[a4paper,margin=1.5cm]{geometry}",
-        r"\allowdisplaybreaks",
-        r"\begin{document}",
-        r"\section*{Scene \texttt{" + scene.name.replace("_", r"\_") + "}}",
-        "Definitions in evaluation order; equation numbers are the paper's labels.",
-    ]
-    for s in scene.steps:
-        lhs = symnames.get(s.name, sp.latex(s.name))
-        tag = f"\\tag{{{s.label}}}" if s.label else r"\notag"
-        if isinstance(s, Def):
-            body = f"{lhs} = {sp.latex(s.expr, symbol_names=symnames)}"
-        else:
-            body = f"0 = {sp.latex(s.residual, symbol_names=symnames)} \\quad\\text{{(root }}{lhs}\\text{{)}}"
-        out += [r"\begin{equation*}", f"{body} {tag}", r"\end{equation*}"]
-    out += [r"\end{document}", ""]
-    return "\n".join(out)
