@@ -265,7 +265,7 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     phi_dlnlam = define("phi_dlnlam", closure["phi_dlnlam"], latex=r"\phi\partial_\phi\ln\lambda")
     phi_dlnlam0 = define("phi_dlnlam0", closure["phi_dlnlam0"], latex=r"\phi\partial_\phi\ln\lambda_0")
     pstar = define("pstar", closure["pstar"], "3.15", latex="p^*")
-    dpstar = define("dpstar", closure["dpstar"], latex=r"p^*+\phi\partial_\phi p^*")
+    dpstar = define("dpstar", closure["dpstar"], latex=r"\xi", doc="xi = p* + phi d p*/d phi (Sec. VIII)")
     phi_dmu0 = define("phi_dmu0", closure["phi_dmu0"], "5.3", latex=r"\phi\partial_\phi(\mu_0/T)")
 
     # --- steady state of the grains (2.17, 2.18): with theta = (1+u)^-2 the cubic 2.18 is
@@ -480,6 +480,55 @@ def dilute_equivalent_scene() -> Scene:
                     {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})
 
 
+def elastic_scene() -> Scene:
+    """Elastic suspension at finite density (alpha = alpha0 = 1): theta = tau0 = 1, checked
+    symbolically; Delta_theta0 stays finite (the l'Hopital value of d4 at zeta* = zeta0* = 0)."""
+    from sonine_gen.limits import restrict
+
+    return restrict(general_scene(), "limits_elastic_d3",
+                    "Elastic suspension at finite density (alpha = alpha0 = 1), d = 3: theta = tau0 = 1;\n"
+                    "Delta_theta0 finite.",
+                    {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, tau0: 1})
+
+
+def equivalent_scene() -> Scene:
+    """Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha):
+    tau0 = 1, gamma0* = gamma*, and Delta_theta0 = phi Delta_phi0 = 0 (d4, d5) symbolically."""
+    from sonine_gen.limits import restrict
+
+    return restrict(general_scene(), "limits_equivalent_d3",
+                    "Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha), d = 3:\n"
+                    "tau0 = 1; D^T* = D_U* = 0 and D0* = -D* (4.15, Sec. VIII A).",
+                    {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})
+
+
+COEFFICIENTS = ["D0_1", "D0_2", "D_1", "D_2", "DT_1", "DT_2", "DU_1", "DU_2"]
+
+
+def mass_ratio_scene() -> Scene:
+    """Elastic suspension at finite density, leading order of every coefficient for a light
+    tracer (Lorentz, mu -> 0) and a heavy one (Brownian, mu -> oo).  With the bath, gamma0* =
+    (omega/mu)(R0/R) lambda grows as 1/mu, so the Lorentz limit is friction-dominated:
+    D0*[k] -> 1/gamma0* in both approximations (unlike the bath-free 13/12)."""
+    from sonine_gen.limits import asymptotic
+
+    return asymptotic(elastic_scene(), "limits_mass_ratio_d3",
+                      "Elastic suspension at finite density, d = 3: leading order of each coefficient as mu -> 0\n"
+                      "(suffix _lorentz) and mu -> oo (suffix _brownian); the coefficient of mu^k in the other quantities.",
+                      mu, [(0, "lorentz"), (sp.oo, "brownian")], COEFFICIENTS)
+
+
+def weakly_inelastic_scene() -> Scene:
+    """Dilute, mechanically equivalent, to first order in 1 - alpha (theta from the implicit
+    function theorem on 2.18 at alpha = 1, where u_theta = 0)."""
+    from sonine_gen.limits import first_order
+
+    return first_order(dilute_equivalent_scene(), "limits_weakly_inelastic_d3",
+                       "Dilute, mechanically equivalent tracer, d = 3, to first order in 1 - alpha: value at alpha = 1\n"
+                       "plus (alpha - 1) * slope (outputs <key> and <key>_slope).",
+                       alpha, 1, {pos("u_theta"): 0}, ["theta", "D0_1", "D0_2", "D_1", "D_2"])
+
+
 def elastic_bath_free_scene() -> Scene:
     """Dilute, elastic and without bath (lambda -> 0): the classical elastic hard-sphere
     mixture in the tracer limit (Chapman-Cowling), theta = tau0 = 1, gamma* = gamma0* = 0."""
@@ -495,11 +544,18 @@ def elastic_bath_free_scene() -> Scene:
 #: every generated scene: (file stem under generated/, scene factory, section title of the formula sheet)
 SCENES = [
     ("tracer_d3", general_scene, "General scene: suspension at finite density, $d=3$"),
+    ("limits_elastic_d3", elastic_scene, r"Elastic: $\alpha=\alpha_0=1$, finite density"),
+    ("limits_equivalent_d3", equivalent_scene,
+     r"Mechanically equivalent: $\mu=\omega=1$, $\alpha_0=\alpha$, finite density"),
     ("tracer_dilute_d3", dilute_scene, r"Dilute limit $\phi\to0$ at fixed $\lambda$, $d=3$"),
     ("limits_dilute_elastic_d3", dilute_elastic_scene, r"Dilute and elastic: $\alpha=\alpha_0=1$"),
     ("limits_dilute_equivalent_d3", dilute_equivalent_scene,
      r"Dilute, mechanically equivalent: $\mu=\omega=1$, $\alpha_0=\alpha$"),
     ("limits_elastic_bath_free_d3", elastic_bath_free_scene,
      r"Dilute, elastic, bath-free: $\gamma^*,\gamma_0^*\to0$"),
+    ("limits_mass_ratio_d3", mass_ratio_scene,
+     r"Elastic, finite density: Lorentz ($\mu\to0$) and Brownian ($\mu\to\infty$) leading orders"),
+    ("limits_weakly_inelastic_d3", weakly_inelastic_scene,
+     r"Dilute, mechanically equivalent, first order in $1-\alpha$"),
     ("tracer_d2", disk_scene, "Hard disks, $d=2$"),
 ]

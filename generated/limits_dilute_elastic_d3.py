@@ -41,7 +41,7 @@ import numpy
 
 SCENE = 'limits_dilute_elastic_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 295  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 273  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -121,42 +121,41 @@ def evaluate(mu, omega, lam):
     M0 = _c0_1*mu
     _c0_2 = mu**(-1.0)
     lambda0 = _c0_2*lam*omega  # 3.10b
-    _c0_3 = M*mu
-    _c0_4 = M + _c0_3 - 1
-    _c0_5 = numpy.sqrt(_c0_0)
-    _c0_6 = numpy.sqrt(numpy.pi)
-    _c0_7 = _c0_6*(omega + 1)**2
-    _c0_8 = M*_c0_7/numpy.sqrt(mu)
-    _c0_9 = _c0_5*_c0_8
-    zeta0 = -4/3*_c0_4*_c0_9  # 2.25
-    _c0_10 = 2*_c0_3
-    _c0_11 = _c0_5**(-1.0)
-    _c0_12 = _c0_11*_c0_8
-    beta_dzeta0 = (2/3)*_c0_12*(-_c0_0*_c0_10 + _c0_0*_c0_4 - _c0_4*mu)
-    nu1 = (2/3)*_c0_9  # b3
-    nu2 = (1/3)*_c0_12  # b4
+    _c0_3 = numpy.sqrt(_c0_0)
+    _c0_4 = _c0_3**(-1.0)
+    _c0_5 = M*mu
+    _c0_6 = 2*_c0_5
+    _c0_7 = M + _c0_5 - 1
+    _c0_8 = numpy.sqrt(numpy.pi)
+    _c0_9 = _c0_8*(omega + 1)**2
+    _c0_10 = M*_c0_9/numpy.sqrt(mu)
+    _c0_11 = (2/3)*_c0_10
+    beta_dzeta0 = _c0_11*_c0_4*(-_c0_0*_c0_6 + _c0_0*_c0_7 - _c0_7*mu)
+    nu1 = _c0_11*_c0_3  # b3
+    _c0_12 = (1/3)*_c0_4
+    nu2 = _c0_10*_c0_12  # b4
     _c0_13 = M**2
-    _c0_14 = _c0_13*_c0_7*mu**(5/2)/M0
-    nu3 = -1/3*_c0_11*_c0_14  # b5
+    _c0_14 = _c0_13*_c0_9*mu**(5/2)/M0
+    nu3 = -_c0_12*_c0_14  # b5
     _c0_15 = _c0_0**(-3/2)
     _c0_16 = 48*_c0_13
     _c0_17 = mu**2
     _c0_18 = M*_c0_17
     _c0_19 = _c0_13*mu
-    nu4 = (1/15)*_c0_15*_c0_8*(-84*M + _c0_16*_c0_17 + _c0_16 + 30*_c0_17 - 66*_c0_18 + 96*_c0_19 - 150*_c0_3 + 82*mu + 49)  # b11
+    nu4 = (1/15)*_c0_10*_c0_15*(-84*M + _c0_16*_c0_17 + _c0_16 + 30*_c0_17 - 66*_c0_18 + 96*_c0_19 - 150*_c0_5 + 82*mu + 49)  # b11
     _c0_20 = 16*_c0_13
-    nu5 = (2/15)*_c0_12*(-28*M + _c0_17*_c0_20 - 10*_c0_18 + 32*_c0_19 + _c0_20 - 38*_c0_3 + 10*mu + 13)  # b12
-    nu6 = -1/5*_c0_14*_c0_15*(2*M + _c0_10 - 1)*(8*M + 8*_c0_3 + 1)  # b13
+    nu5 = (2/15)*_c0_10*_c0_4*(-28*M + _c0_17*_c0_20 - 10*_c0_18 + 32*_c0_19 + _c0_20 - 38*_c0_5 + 10*mu + 13)  # b12
+    nu6 = -1/5*_c0_14*_c0_15*(2*M + _c0_6 - 1)*(8*M + 8*_c0_5 + 1)  # b13
     _c0_21 = -lam + lambda0
     _c0_22 = 2*lam
-    Delta_theta0 = 2*_c0_21/(_c0_22 + beta_dzeta0 - 2*lambda0 - zeta0)  # d4
-    a_star = 15/(16*numpy.sqrt(2)*_c0_6 + 15*lam)  # a5
+    Delta_theta0 = 2*_c0_21/(_c0_22 + beta_dzeta0 - 2*lambda0)  # d4
+    a_star = 15/(16*numpy.sqrt(2)*_c0_8 + 15*lam)  # a5
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
     shift_T = _c0_22
     _c0_23 = -mu
     X1 = Delta_theta0 - _c0_2 + _c0_23 + _c0_2/M  # b16
-    X2 = _c0_3*(Delta_theta0*_c0_3 - M + 1)/M0**2  # b17
+    X2 = _c0_5*(Delta_theta0*_c0_5 - M + 1)/M0**2  # b17
     DT_1 = X1/(L11 - shift_T)  # 4.11
     _c0_24 = nu2*nu5
     _c0_25 = L11*L22
@@ -168,16 +167,15 @@ def evaluate(mu, omega, lam):
     DU_1 = _c0_21*_c0_26  # 4.14
     DU_2 = _c0_21*_c0_27  # b25
     Y1_1 = _c0_23  # b21
-    Y1_2 = _c0_23  # b22.1
     D_1 = Y1_1*_c0_26  # 4.13
-    D_2 = Y1_2*_c0_27  # b22
+    D_2 = Y1_1*_c0_27  # b22
     _out = {
         'theta': 1,
         'tau0': 1,
         'gamma': lam,
         'gamma0': lambda0,
         'zeta': 0,
-        'zeta0': zeta0,
+        'zeta0': 0,
         'nu1': nu1,
         'nu2': nu2,
         'nu3': nu3,

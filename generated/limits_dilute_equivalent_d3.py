@@ -40,7 +40,7 @@ import numpy
 
 SCENE = 'limits_dilute_equivalent_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 209  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 188  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -120,58 +120,49 @@ def evaluate(alpha, lam):
         return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
     theta = (u_theta + 1)**(-2.0)  # 2.18
-    _c1_0 = lam/numpy.sqrt(theta)
-    gamma = _c1_0
-    gamma0 = _c1_0
-    _c1_1 = alpha**2
-    _c1_2 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)
-    _c1_3 = (2/3)*_c1_2
-    zeta0 = _c1_3*(1 - _c1_1)  # 2.25
-    _c1_4 = alpha + 1
-    nu1 = _c1_3*_c1_4  # b3
-    _c1_5 = (1/6)*_c1_2
-    nu2 = _c1_4*_c1_5  # b4
-    nu3 = -_c1_4*_c1_5  # b5
-    _c1_6 = _c1_2*_c1_4
-    nu4 = (1/60)*_c1_6*(12*_c1_1 - 51*alpha + 98)  # b11
-    nu5 = (1/15)*_c1_6*(4*_c1_1 - 11*alpha + 8)  # b12
-    nu6 = -1/20*_c1_6*alpha*(4*alpha + 5)  # b13
-    nu_kappa = -1/30*_c1_6*(33*alpha - 49)  # a7
-    _c1_7 = 2*gamma
-    a_star = 2/(_c1_7 + 2*nu_kappa - 3*zeta)  # a5
-    c_star = a_star*zeta/(3*gamma + nu_kappa)  # a6
-    L11 = gamma0 + nu1
-    _c1_8 = 2*gamma0
-    _c1_9 = theta**(-1.0)
-    L21 = -_c1_8*_c1_9 + _c1_8 + nu5  # b15
-    L22 = 3*gamma0 + nu4
-    shift_T = _c1_7*_c1_9 + (1/2)*zeta
-    _c1_10 = a_star*nu3
-    _c1_11 = a_star*nu6
-    _c1_12 = L21*nu2
-    _c1_13 = L11*L22
-    _c1_14 = (L11*shift_T + L22*shift_T + _c1_12 - _c1_13 - shift_T**2)**(-1.0)
-    DT_2 = _c1_14*(L22*_c1_10 - _c1_10*shift_T - _c1_11*nu2 + nu2)  # b18
-    a0_2 = _c1_14*(L11*a_star*nu6 - L11 - L21*_c1_10 - _c1_11*shift_T + shift_T)  # b22.3
-    _c1_15 = L11**(-1.0)
-    D0_1 = _c1_15  # 4.12
-    _c1_16 = (-_c1_12 + _c1_13)**(-1.0)
-    _c1_17 = L22*_c1_16
-    D0_2 = _c1_17  # b20
-    _c1_18 = -gamma + gamma0
-    DU_1 = _c1_15*_c1_18  # 4.14
-    DU_2 = _c1_17*_c1_18  # b25
+    gamma = lam/numpy.sqrt(theta)
+    _c1_0 = alpha + 1
+    _c1_1 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)
+    _c1_2 = _c1_0*_c1_1
+    nu1 = (2/3)*_c1_2  # b3
+    nu2 = (1/6)*_c1_2  # b4
+    nu3 = -1/6*_c1_0*_c1_1  # b5
+    _c1_3 = alpha**2
+    nu4 = (1/60)*_c1_2*(12*_c1_3 - 51*alpha + 98)  # b11
+    nu5 = (1/15)*_c1_2*(4*_c1_3 - 11*alpha + 8)  # b12
+    nu6 = -1/20*_c1_2*alpha*(4*alpha + 5)  # b13
+    nu_kappa = -1/30*_c1_2*(33*alpha - 49)  # a7
+    _c1_4 = 2*gamma
+    a_star = 2/(_c1_4 + 2*nu_kappa - 3*zeta)  # a5
+    _c1_5 = 3*gamma
+    c_star = a_star*zeta/(_c1_5 + nu_kappa)  # a6
+    L11 = gamma + nu1
+    _c1_6 = _c1_4/theta
+    L21 = _c1_4 - _c1_6 + nu5  # b15
+    L22 = _c1_5 + nu4
+    shift_T = _c1_6 + (1/2)*zeta
+    _c1_7 = a_star*nu3
+    _c1_8 = a_star*nu6
+    _c1_9 = L21*nu2
+    _c1_10 = L11*L22
+    _c1_11 = (L11*shift_T + L22*shift_T - _c1_10 + _c1_9 - shift_T**2)**(-1.0)
+    DT_2 = _c1_11*(L22*_c1_7 - _c1_7*shift_T - _c1_8*nu2 + nu2)  # b18
+    a0_2 = _c1_11*(L11*a_star*nu6 - L11 - L21*_c1_7 - _c1_8*shift_T + shift_T)  # b22.3
+    _c1_12 = L11**(-1.0)
+    D0_1 = _c1_12  # 4.12
+    _c1_13 = (_c1_10 - _c1_9)**(-1.0)
+    D0_2 = L22*_c1_13  # b20
     Y1_2 = DT_2*zeta - 1  # b22.1
     Y2_2 = a0_2*zeta  # b22.2
-    D_1 = -_c1_15  # 4.13
-    D_2 = _c1_16*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    D_1 = -_c1_12  # 4.13
+    D_2 = _c1_13*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
     _out = {
         'theta': theta,
         'tau0': 1,
         'gamma': gamma,
-        'gamma0': gamma0,
+        'gamma0': gamma,
         'zeta': zeta,
-        'zeta0': zeta0,
+        'zeta0': zeta,
         'nu1': nu1,
         'nu2': nu2,
         'nu3': nu3,
@@ -184,8 +175,8 @@ def evaluate(alpha, lam):
         'D_2': D_2,
         'DT_1': 0,
         'DT_2': DT_2,
-        'DU_1': DU_1,
-        'DU_2': DU_2,
+        'DU_1': 0,
+        'DU_2': 0,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 

@@ -1,8 +1,8 @@
-"""Limit scenes (sonine_gen.limits): symbolic identity with the paper's closed forms read
-from its LaTeX, and numerical identity of the generated limit modules with their parent.
+"""Limit scenes (sonine_gen.limits): numerical identity of the generated limit modules with
+their parent, classical results, and what a limit makes equal or zero.
 
-The closed forms 4.16-4.19 are compared *symbolically*: the limit scene's output with every
-definition inlined minus the parsed equation simplifies to exactly 0.
+(The paper's closed forms are proved symbolically on these scenes in test_paper_closed_forms,
+through derivations/limits_table.py.)
 """
 
 import numpy as np
@@ -10,13 +10,11 @@ import pytest
 import sympy as sp
 
 import sonine_gen
-from sonine_gen import paper
 from sonine_gen.generated import limits_dilute_elastic_d3 as EL
 from sonine_gen.generated import limits_dilute_equivalent_d3 as EQ
 
 from _model import ROOT  # noqa: F401
 
-import limits_table as LT
 import model
 
 
@@ -32,53 +30,6 @@ def equivalent():
 
 def _inline(scene, key):
     return scene.inline(scene.outputs[key])
-
-
-def _values_for(scene):
-    """The paper's symbols in terms of the scene's inputs and roots."""
-    names = {}
-    for k, meaning in paper.NAMES.items():
-        if meaning in scene.outputs:
-            names[k] = _inline(scene, meaning)
-        else:
-            try:
-                step = scene.step(meaning)
-                names[k] = scene.inline(step.name)
-            except KeyError:
-                for p in scene.inputs:
-                    if p.symbol.name == meaning:
-                        names[k] = p.symbol
-    return names
-
-
-def _identity(scene, label, key, patch=None):
-    rhs = paper.parse(label, patch=patch)[1]
-    vals = _values_for(scene)
-    for s in rhs.free_symbols:
-        if s.name not in vals:  # fixed by the limit
-            vals[s.name] = {"mu": 1, "omega": 1, "alpha_o": sp.Symbol("alpha", positive=True), "tau_o": 1,
-                            "M": sp.Rational(1, 2), "M_o": sp.Rational(1, 2)}[s.name]
-    e = rhs.xreplace({s: vals[s.name] for s in rhs.free_symbols})
-    diff = sp.cancel(sp.together(e - _inline(scene, key)))
-    # the paper eliminates theta with the steady state: reduce modulo the theta equation
-    for r in scene.roots():
-        num = sp.expand(sp.numer(diff))
-        eq = sp.expand(sp.numer(sp.together(scene.inline(r.residual))))
-        if num.has(r.name) and num.is_polynomial(r.name) and eq.is_polynomial(r.name):
-            diff = sp.rem(num, eq, r.name)
-    return sp.simplify(diff)
-
-
-@pytest.mark.parametrize("label,key", [("4.16", "D0_2"), ("4.17", "D0_1")])
-def test_equivalent_closed_forms_symbolically(equivalent, label, key):
-    assert _identity(equivalent, label, key) == 0
-
-
-def test_elastic_closed_forms_symbolically(elastic):
-    assert _identity(elastic, "4.19", "D0_1") == 0
-    patch = dict((c[0], c[3]) for c in LT.CASES)["4.18"][1]
-    assert _identity(elastic, "4.18", "D0_2", patch=patch) == 0  # corrected (E4)
-    assert _identity(elastic, "4.18", "D0_2") != 0  # as printed
 
 
 def test_limit_modules_match_their_parent():
@@ -111,3 +62,79 @@ def test_elastic_bath_free_classical_results():
     assert sp.limit(ratio, mu, sp.oo) == 1
     assert {p.symbol.name for p in scene.inputs} == {"mu", "omega"}
     assert _inline(scene, "gamma") == 0 and _inline(scene, "theta") == 1
+
+
+def _box(n, seed):
+    rng = np.random.default_rng(seed)
+    return dict(omega=rng.uniform(0.2, 5, n), phi=rng.uniform(0.01, 0.5, n), tex=10 ** rng.uniform(-2, 1, n))
+
+
+def test_finite_density_elastic_and_equivalent_modules_match_the_general_scene():
+    from sonine_gen.generated import limits_elastic_d3 as FE
+    from sonine_gen.generated import limits_equivalent_d3 as FQ
+
+    p = _box(50, 3)
+    mu = 10 ** np.random.default_rng(4).uniform(-2, 2, 50)
+    a = FE.evaluate(mu=mu, **p)
+    b = sonine_gen.evaluate(mu=mu, alpha=1.0, alpha0=1.0, **p)
+    for k in a:
+        assert np.allclose(a[k], b[k], rtol=1e-11, atol=1e-13 * np.abs(b["nu1"]).max()), k
+    al = np.random.default_rng(5).uniform(0.3, 1, 50)
+    p.pop("omega")
+    c = FQ.evaluate(alpha=al, **p)
+    e = sonine_gen.evaluate(mu=1.0, omega=1.0, alpha=al, alpha0=al, **p)
+    for k in c:
+        atol = 1e-13 * np.abs(e["D0_1"]).max()
+        assert np.allclose(c[k], e[k], rtol=1e-11, atol=atol), k
+    # what the limit made exact: D^T*[1] = D_U* = 0 folded to zero, tau0 = 1, D0*[1] = -D*[1]
+    assert np.all(c["DT_1"] == 0) and np.all(c["DU_1"] == 0) and np.all(c["DU_2"] == 0)
+    assert np.all(c["tau0"] == 1)
+    assert np.allclose(c["D0_1"], -c["D_1"], rtol=1e-13)
+
+
+def test_elastic_limit_keeps_delta_theta_finite():
+    """alpha = alpha0 = 1: theta = tau0 = 1 but Delta_theta0 (a 0/0 of d1) stays finite."""
+    scene = model.elastic_scene()
+    names = {s.name.name for s in scene.steps}
+    assert "Delta_theta0" in names and "u_theta" not in names and "tau0" not in names
+    from sonine_gen.generated import limits_elastic_d3 as FE
+    from sonine_gen.reference import reference
+
+    v = reference(mu=3, omega=2, alpha=1, alpha0=1, phi=0.2, tex=0.5, internals=True)
+    d = float(v["Delta_theta0"])
+    assert np.isfinite(d) and abs(d) > 1e-3
+    # the same finite value from the simplified limit scene (DT*[1] depends on it)
+    assert np.isclose(float(FE.DT_1(mu=3.0, omega=2.0, phi=0.2, tex=0.5)), float(v["DT_1"]), rtol=1e-12)
+
+
+@pytest.mark.parametrize("suffix,mus,rate", [("lorentz", (1e-2, 1e-6), 30), ("brownian", (1e2, 1e6), 3000)])
+def test_mass_ratio_leading_orders_converge_to_the_full_elastic_coefficients(suffix, mus, rate):
+    """The asymptotic forms of limits_mass_ratio_d3 against the full elastic module: the
+    relative error falls as mu -> 0 like sqrt(mu) (the collision frequencies carry
+    sqrt(beta) = sqrt(mu)) and as mu -> oo like 1/mu: by 100x and 10^4x over four decades.
+    (Below mu ~ 1e-7 the float64 DT* of the full module loses its digits to cancellation:
+    DT* ~ mu^2 there; the asymptotic form does not.)"""
+    from sonine_gen.generated import limits_elastic_d3 as FE
+    from sonine_gen.generated import limits_mass_ratio_d3 as MR
+
+    p = _box(20, 6)
+    errs = []
+    for m in mus:
+        full = FE.evaluate(mu=m, **p)
+        asym = MR.evaluate(mu=m, **p)
+        errs.append({k: np.max(np.abs(asym[f"{k}_{suffix}"] / full[k] - 1)) for k in model.COEFFICIENTS})
+    for k in model.COEFFICIENTS:
+        assert errs[1][k] < 5e-2 and errs[1][k] < errs[0][k] / rate, (k, errs[0][k], errs[1][k])
+
+
+def test_weakly_inelastic_first_order_is_second_order_accurate():
+    from sonine_gen.generated import limits_dilute_equivalent_d3 as EQ
+    from sonine_gen.generated import limits_weakly_inelastic_d3 as WI
+
+    lam = 10 ** np.random.default_rng(7).uniform(-1, 1, 20)
+    errs = []
+    for delta in (1e-2, 1e-3):
+        lin = WI.evaluate(alpha=1 - delta, lam=lam)
+        full = EQ.evaluate(alpha=1 - delta, lam=lam)
+        errs.append(max(np.max(np.abs(lin[k] / full[k] - 1)) for k in ("theta", "D0_1", "D0_2", "D_1", "D_2")))
+    assert errs[1] < 1e-3 and 50 < errs[0] / errs[1] < 200, errs  # O(delta^2): a factor 100

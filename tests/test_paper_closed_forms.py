@@ -29,6 +29,24 @@ def test_closed_form(case, state):
     assert status == EXPECTED.get(label, "PASS"), (label, status, err, corr)
 
 
+@pytest.mark.parametrize("statement", LT.STATEMENTS, ids=lambda c: c[0])
+def test_prose_statements_of_the_equivalent_limit(statement):
+    """4.15's sentence and Sec. VIII A: D^T* = D_U* = 0, D0* = -D* = 1/(nu1* + gamma*), tau0 = 1,
+    read from the paper's inline math and checked on the finite-density equivalent scene."""
+    sid, start, end, scene = statement
+    res = LT.check_statement(start, end, scene, n_points=5)
+    assert len(res) >= 2
+    for tex, err in res:
+        assert err <= LT.TOL, (sid, tex, err)
+
+
+def test_a_false_statement_fails():
+    """The checker can fail: the same passage with a claim the model contradicts."""
+    tex = r"D_0^*=-D^*=(\nu_1^*)^{-1}"  # gamma* dropped
+    ((_, err),) = LT.check_statement(None, None, "equivalent_scene", n_points=2, claims=[(tex, paper.parse_text(tex))])
+    assert err > 1e-3
+
+
 def test_reader_finds_every_label_and_normalises():
     eqs = paper.equations()
     for lab in ("2.18", "2.29", "4.14.0", "4.16", "4.18", "8.5", "c10", "d4"):

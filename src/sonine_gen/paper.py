@@ -51,6 +51,7 @@ NAMES = {
     "alpha": "alpha", "alpha_o": "alpha0", "mu": "mu", "omega": "omega", "theta": "theta",
     "tau_o": "tau0", "Delta_t": "Delta_theta0", "M": "M", "M_o": "M0", "D_t": "DT_1", "D_o": "D0_1",
     "Phi_p": "phi_Delta_phi0",
+    "D_T": "DT_2", "D_O": "D0_2", "D_u": "DU_1", "D_U": "DU_2", "D_m": "D_1", "D_M": "D_2",
 }
 
 # The parser reads a multi-letter name as a product of letters, and digits in a subscript
@@ -62,8 +63,12 @@ _REPLACEMENTS = [
     (r"\\left\\\{", "("), (r"\\right\\\}", ")"), (r"\\left\[", "("), (r"\\right\]", ")"),
     (r"\\left\(", "("), (r"\\right\)", ")"), (r"\\\{", "("), (r"\\\}", ")"),
     (r"\\nonumber", ""), (r"\\\\", " "), (r"&", " "),
-    (r"D\^\{T\^\*\}\[1\]", r"D_{t}"), (r"D\^\{T\*\}\[1\]", r"D_{t}"),
-    (r"D\^\*_0\[1\]", r"D_{o}"), (r"D_0\^\*\[1\]", r"D_{o}"),
+    (r"D\^\{T\^?\*\}\[1\]", r"D_{t}"), (r"D\^\{T\^?\*\}\[2\]", r"D_{T}"),
+    (r"D\^\*_0\[1\]", r"D_{o}"), (r"D_0\^\*\[1\]", r"D_{o}"), (r"D_0\^\*\[2\]", r"D_{O}"),
+    (r"D_U\^\*\[1\]", r"D_{u}"), (r"D_U\^\*\[2\]", r"D_{U}"),
+    (r"D\^\*\[1\]", r"D_{m}"), (r"D\^\*\[2\]", r"D_{M}"),
+    # without [k] (the prose of Sec. VIII A, about b8, b19, b21): the first Sonine approximation
+    (r"D\^\{T\^?\*\}", r"D_{t}"), (r"D_0\^\*", r"D_{o}"), (r"D\^\*", r"D_{m}"),
     (r"\\Delta_\{\\theta,0\}", r"\\Delta_{t}"), (r"\\phi\\Delta_\{\\phi,0\}", r"\\Phi_{p}"),
     (r"\\gamma_0\^\*", r"\\gamma_{o}"), (r"\\gamma\^\*", r"\\gamma_{s}"),
     (r"\\zeta\^\*", r"\\zeta_{s}"), (r"\\nu_1\^\*", r"\\nu_{a}"),
@@ -81,6 +86,31 @@ def normalise(tex: str) -> str:
         s = re.sub(pat, rep, s)
     s = re.sub(r"[,.;]\s*$", "", s.strip())
     return " ".join(s.split())
+
+
+def inline_statements(start: str, end: str, path: Path | str | None = None) -> list[str]:
+    """The inline ``$...$`` formulas containing ``=`` in the paper's text from the first
+    occurrence of ``start`` to the next occurrence of ``end`` (statements made in prose, e.g.
+    the mechanically equivalent limit of Sec. VIII A)."""
+    text = Path(path or DEFAULT_PAPER).read_text()
+    i = text.index(start)
+    j = text.index(end, i)
+    return [m for m in re.findall(r"\$([^$]+)\$", text[i:j]) if "=" in m]
+
+
+def parse_text(tex: str) -> list[sp.Expr]:
+    """A chained equality ``a=b=c`` of the paper's prose -> [a, b, c] as SymPy expressions."""
+    from sympy.parsing.latex import parse_latex
+
+    rename = {}
+
+    def fix(e):
+        for s in e.free_symbols:
+            name = s.name.replace("\\", "").replace("{", "").replace("}", "")
+            rename[s] = sp.pi if name == "pi" else sp.Symbol(name, positive=True)
+        return e.xreplace(rename)
+
+    return [fix(parse_latex(part)) for part in normalise(tex).split("=")]
 
 
 def parse(label: str, path: Path | str | None = None, patch: tuple[str, str] | None = None) -> tuple[sp.Expr, sp.Expr]:

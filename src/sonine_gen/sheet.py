@@ -36,14 +36,19 @@ def macro(name: str) -> str:
     return "\\sg" + "".join(_DIGITS.get(c, c) for c in name if c.isalnum())
 
 
-def _aux_macro(n: int) -> str:
+def _letters(n: int, base: str) -> str:
+    """0 -> 'a', 25 -> 'z', 26 -> 'ba', ... (letters only: LaTeX command names)."""
     s = ""
     while True:
         n, r = divmod(n, 26)
-        s = chr(ord("a") + r) + s
+        s = chr(ord(base) + r) + s
         if n == 0:
-            return "\\sgaux" + s
-        n -= 1
+            return s
+
+
+def _aux_macro(section: int, n: int) -> str:
+    """kappa_n of section ``section``: upper-case letters for the section, lower-case for n."""
+    return "\\sgk" + _letters(section, "A") + _letters(n, "a")
 
 
 # ---------------------------------------------------------------------------- width model
@@ -115,8 +120,8 @@ class Sheet:
 
     def _aux(self) -> tuple[sp.Symbol, str]:
         self.n_aux += 1
-        m = _aux_macro(self.n_aux)
-        sym = sp.Symbol(f"_aux{self.n_aux}")
+        m = _aux_macro(len(self.sections), self.n_aux)
+        sym = sp.Symbol(f"_aux{len(self.sections)}_{self.n_aux}")
         self.macros[m] = rf"\kappa_{{{self.n_aux}}}"
         self.owner[m] = sym.name
         self.symbols[m] = sym
@@ -141,7 +146,9 @@ class Sheet:
         return e
 
     def scene_equations(self, scene: Scene) -> list[Equation]:
+        """The scene's equations (kappa_n numbered from 1 in each scene)."""
         scene = scene.pruned()
+        self.n_aux = 0
         names: dict[sp.Symbol, str] = {}
         for p in scene.inputs:
             names[p.symbol] = self.name(p.symbol, LATEX_NAMES.get(p.symbol.name, sp.latex(p.symbol)))
@@ -191,7 +198,7 @@ class Sheet:
     def section(self, scene: Scene, title: str) -> str:
         """The LaTeX of one scene (a section of the sheet)."""
         eqs = self.scene_equations(scene)
-        self.sections[scene.name] = eqs
+        self.sections[scene.name] = eqs  # after: the aux macros use the section's index
         out = [rf"\section{{{title}}}", rf"\label{{scene:{scene.name}}}",
                r"Scene \texttt{" + scene.name.replace("_", r"\_") + "}. "
                "Definitions in evaluation order; tags are the paper's equation labels; "

@@ -1,0 +1,329 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "limits_elastic_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Elastic suspension at finite density (alpha = alpha0 = 1), d = 3: theta = tau0 = 1;
+Delta_theta0 finite.
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+* ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'limits_elastic_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 473  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega, phi, tex):
+    """All outputs of the scene 'limits_elastic_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'phi': phi, 'tex': tex})
+    mu = _args['mu']
+    omega = _args['omega']
+    phi = _args['phi']
+    tex = _args['tex']
+    _c0_0 = mu + 1
+    _c0_1 = _c0_0**(-1.0)
+    M = _c0_1
+    M0 = _c0_1*mu
+    _c0_2 = phi - 2
+    _c0_3 = phi - 1
+    _c0_4 = _c0_3**3
+    _c0_5 = _c0_4**(-1.0)
+    chi = (1/2)*_c0_2*_c0_5  # 5.1
+    _c0_6 = omega + 1
+    _c0_7 = _c0_6**2
+    _c0_8 = phi**2
+    _c0_9 = omega**2
+    _c0_10 = _c0_8*_c0_9
+    _c0_11 = _c0_3**2
+    chi0 = _c0_5*(-2*_c0_10 - _c0_11*_c0_7 + 3*_c0_3*_c0_6*omega*phi)/_c0_7  # 5.2
+    _c0_12 = _c0_3**4
+    R = (1/2)*(_c0_12*(-3*numpy.sqrt(phi) - 2) - 20*phi)/_c0_3  # 2.10
+    _c0_13 = omega*phi
+    R0 = R + (1/500)*(R - 1)*(omega - 1)*(_c0_13*(5669*_c0_8 - 4548*phi + 1330) + 500)  # 2.21
+    _c0_14 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_14/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_15 = mu**(-1.0)
+    lambda0 = R0*_c0_15*lambda_*omega/R  # 3.10b
+    _c0_16 = 2*phi
+    _c0_17 = _c0_16*_c0_2
+    pstar = _c0_5*(_c0_17 + _c0_4)  # 3.15
+    _c0_18 = 3*phi
+    dpstar = (_c0_12 + _c0_16*(2*_c0_11 - _c0_18*_c0_2) + _c0_17*_c0_3)/_c0_12
+    _c0_19 = 4*phi
+    _c0_20 = phi**3
+    _c0_21 = 3*omega
+    _c0_22 = omega**3
+    _c0_23 = 3*_c0_9
+    _c0_24 = 3*_c0_8
+    phi_dmu0 = phi*(-9*_c0_10 - 6*_c0_13 + _c0_18*_c0_9 - _c0_18 + _c0_19*_c0_22 - 2*_c0_20*_c0_22 + _c0_20*_c0_23 - _c0_20 + _c0_21*_c0_8 + _c0_21 + _c0_22*_c0_24 + _c0_22 + _c0_23 + _c0_24 + 1)/(-_c0_19 - 4*_c0_20 + 6*_c0_8 + phi**4 + 1)  # 5.3
+    _c0_25 = numpy.sqrt(_c0_0)
+    _c0_26 = _c0_25**(-1.0)
+    _c0_27 = M*mu
+    _c0_28 = 2*_c0_27
+    _c0_29 = M + _c0_27 - 1
+    _c0_30 = numpy.sqrt(numpy.pi)
+    _c0_31 = _c0_30*_c0_7*chi0
+    _c0_32 = M*_c0_31/numpy.sqrt(mu)
+    _c0_33 = (2/3)*_c0_32
+    beta_dzeta0 = _c0_26*_c0_33*(-_c0_0*_c0_28 + _c0_0*_c0_29 - _c0_29*mu)
+    nu1 = _c0_25*_c0_33  # b3
+    _c0_34 = (1/3)*_c0_26
+    nu2 = _c0_32*_c0_34  # b4
+    _c0_35 = M**2
+    _c0_36 = _c0_31*_c0_35*mu**(5/2)/M0
+    nu3 = -_c0_34*_c0_36  # b5
+    _c0_37 = _c0_0**(-3/2)
+    _c0_38 = 48*_c0_35
+    _c0_39 = mu**2
+    _c0_40 = M*_c0_39
+    _c0_41 = _c0_35*mu
+    nu4 = (1/15)*_c0_32*_c0_37*(-84*M - 150*_c0_27 + _c0_38*_c0_39 + _c0_38 + 30*_c0_39 - 66*_c0_40 + 96*_c0_41 + 82*mu + 49)  # b11
+    _c0_42 = 16*_c0_35
+    nu5 = (2/15)*_c0_26*_c0_32*(-28*M - 38*_c0_27 + _c0_39*_c0_42 - 10*_c0_40 + 32*_c0_41 + _c0_42 + 10*mu + 13)  # b12
+    nu6 = -1/5*_c0_36*_c0_37*(2*M + _c0_28 - 1)*(8*M + 8*_c0_27 + 1)  # b13
+    _c0_43 = lambda0 - lambda_
+    _c0_44 = 2*lambda_
+    Delta_theta0 = 2*_c0_43/(_c0_44 + beta_dzeta0 - 2*lambda0)  # d4
+    nu_kappa = (16/15)*_c0_14*_c0_30*chi  # a7
+    a_star = ((12/5)*chi*phi + 1)/(lambda_ + nu_kappa)  # a5
+    L11 = lambda0 + nu1
+    L22 = 3*lambda0 + nu4
+    shift_T = _c0_44
+    _c0_45 = M0*_c0_6**3*chi0*phi
+    X1 = Delta_theta0 - _c0_15 + _c0_45 - mu*pstar + _c0_15/M  # b16
+    X2 = (1/5)*_c0_27*(5*Delta_theta0*_c0_27 - 5*M + 6*_c0_41*_c0_45*(4*M + 4*_c0_27 - 3) + 5)/M0**2  # b17
+    DT_1 = X1/(L11 - shift_T)  # 4.11
+    _c0_46 = nu2*nu5
+    _c0_47 = L11*L22
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_46 - _c0_47 - shift_T**2)  # b18
+    _c0_48 = L11**(-1.0)
+    D0_1 = _c0_48  # 4.12
+    _c0_49 = L22/(-_c0_46 + _c0_47)
+    D0_2 = _c0_49  # b20
+    DU_1 = _c0_43*_c0_48  # 4.14
+    DU_2 = _c0_43*_c0_49  # b25
+    _c0_50 = M0*phi_dmu0
+    Y1_1 = _c0_15*_c0_50 + _c0_50 - dpstar*mu  # b21
+    D_1 = Y1_1*_c0_48  # 4.13
+    D_2 = Y1_1*_c0_49  # b22
+    _out = {
+        'theta': 1,
+        'tau0': 1,
+        'gamma': lambda_,
+        'gamma0': lambda0,
+        'zeta': 0,
+        'zeta0': 0,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': DT_1,
+        'DT_2': DT_2,
+        'DU_1': DU_1,
+        'DU_2': DU_2,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega, phi, tex):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['theta']
+
+
+def tau0(mu, omega, phi, tex):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['tau0']
+
+
+def gamma(mu, omega, phi, tex):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['gamma']
+
+
+def gamma0(mu, omega, phi, tex):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['gamma0']
+
+
+def zeta(mu, omega, phi, tex):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['zeta']
+
+
+def zeta0(mu, omega, phi, tex):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['zeta0']
+
+
+def nu1(mu, omega, phi, tex):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['nu1']
+
+
+def nu2(mu, omega, phi, tex):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['nu2']
+
+
+def nu3(mu, omega, phi, tex):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['nu3']
+
+
+def nu4(mu, omega, phi, tex):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['nu4']
+
+
+def nu5(mu, omega, phi, tex):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['nu5']
+
+
+def nu6(mu, omega, phi, tex):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['nu6']
+
+
+def D0_1(mu, omega, phi, tex):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D0_1']
+
+
+def D0_2(mu, omega, phi, tex):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D0_2']
+
+
+def D_1(mu, omega, phi, tex):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D_1']
+
+
+def D_2(mu, omega, phi, tex):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D_2']
+
+
+def DT_1(mu, omega, phi, tex):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DT_1']
+
+
+def DT_2(mu, omega, phi, tex):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DT_2']
+
+
+def DU_1(mu, omega, phi, tex):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DU_1']
+
+
+def DU_2(mu, omega, phi, tex):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DU_2']

@@ -1,0 +1,312 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "limits_equivalent_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha), d = 3:
+tau0 = 1; D^T* = D_U* = 0 and D0* = -D* (4.15, Sec. VIII A).
+
+Inputs (valid ranges):
+
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+* ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``nu2``
+* ``nu3``
+* ``nu4``
+* ``nu5``
+* ``nu6``
+* ``D0_1``
+* ``D0_2``
+* ``D_1``
+* ``D_2``
+* ``DT_1``
+* ``DT_2``
+* ``DU_1``
+* ``DU_2``
+"""
+
+import numpy
+
+SCENE = 'limits_equivalent_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
+OPERATION_COUNT = 361  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(alpha, phi, tex):
+    """All outputs of the scene 'limits_equivalent_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'alpha': alpha, 'phi': phi, 'tex': tex})
+    alpha = _args['alpha']
+    phi = _args['phi']
+    tex = _args['tex']
+    _c0_0 = phi - 2
+    _c0_1 = phi - 1
+    _c0_2 = _c0_1**(-3.0)
+    chi = (1/2)*_c0_0*_c0_2  # 5.1
+    _c0_3 = _c0_1**(-1.0)
+    _c0_4 = _c0_1**4
+    _c0_5 = numpy.sqrt(phi)
+    _c0_6 = 3*_c0_5 + 2
+    R = (1/2)*_c0_3*(-_c0_4*_c0_6 - 20*phi)  # 2.10
+    _c0_7 = _c0_1**2
+    phi_dR = (1/4)*_c0_2*_c0_5*(-3*_c0_1**6 - 6*_c0_1**5*_c0_5*_c0_6 + 40*_c0_1*phi**(3/2) - 40*_c0_5*_c0_7)
+    _c0_8 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_8/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_9 = 2*phi
+    phi_dlnchi = _c0_3*phi*(5 - _c0_9)/_c0_0
+    phi_dlnR = phi_dR/R
+    _c0_10 = alpha + 1
+    _c0_11 = _c0_0*phi
+    dpstar = (_c0_1*_c0_10*_c0_11 + _c0_10*phi*(-3*_c0_11 + 2*_c0_7) + _c0_4)/_c0_4
+    phi_dmu0 = _c0_9*(4 - phi)/(phi**4 - 4*phi**3 + 6*phi**2 - 4*phi + 1)  # 5.3
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_8*chi*(1 - alpha**2)  # 2.17
+    eps = (1/2)*zeta/lambda_  # 2.20.1
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
+    theta = (u_theta + 1)**(-2.0)  # 2.18
+    gamma = lambda_/numpy.sqrt(theta)
+    _c1_0 = alpha + 1
+    _c1_1 = _c1_0*chi
+    _c1_2 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)*_c1_1
+    nu1 = (2/3)*_c1_2  # b3
+    _c1_3 = (1/6)*_c1_2
+    nu2 = _c1_3  # b4
+    nu3 = -_c1_3  # b5
+    _c1_4 = alpha**2
+    nu4 = (1/60)*_c1_2*(12*_c1_4 - 51*alpha + 98)  # b11
+    nu5 = (1/15)*_c1_2*(4*_c1_4 - 11*alpha + 8)  # b12
+    nu6 = -1/20*_c1_2*alpha*(4*alpha + 5)  # b13
+    nu_kappa = -1/30*_c1_2*(33*alpha - 49)  # a7
+    _c1_5 = 2*gamma
+    _c1_6 = _c1_0**2*chi*phi*(2*alpha - 1)
+    a_star = (2/5)*(3*_c1_6 + 5)/(_c1_5 + 2*nu_kappa - 3*zeta)  # a5
+    _c1_7 = theta**(-1.0)
+    Phi_n = _c1_7*(_c1_5*phi_dlnR*(theta - 1) + theta*zeta*(phi_dlnchi + 1))
+    _c1_8 = 3*gamma
+    _c1_9 = alpha*(alpha - 1)
+    c_star = (Phi_n*a_star + (3/5)*_c1_1*_c1_9*phi*(phi_dlnchi + 2))/(_c1_8 + nu_kappa)  # a6
+    L11 = gamma + nu1
+    _c1_10 = _c1_5*_c1_7
+    L21 = -_c1_10 + _c1_5 + nu5  # b15
+    L22 = _c1_8 + nu4
+    shift_T = _c1_10 + (1/2)*zeta
+    X2 = (3/5)*_c1_6 + 1  # b17
+    _c1_11 = a_star*nu3
+    _c1_12 = a_star*nu6
+    _c1_13 = L21*nu2
+    _c1_14 = L11*L22
+    _c1_15 = (L11*shift_T + L22*shift_T + _c1_13 - _c1_14 - shift_T**2)**(-1.0)
+    DT_2 = _c1_15*(L22*_c1_11 + X2*nu2 - _c1_11*shift_T - _c1_12*nu2)  # b18
+    a0_2 = _c1_15*(-L11*X2 + L11*a_star*nu6 - L21*_c1_11 + X2*shift_T - _c1_12*shift_T)  # b22.3
+    _c1_16 = L11**(-1.0)
+    D0_1 = _c1_16  # 4.12
+    _c1_17 = (-_c1_13 + _c1_14)**(-1.0)
+    D0_2 = L22*_c1_17  # b20
+    Y1_1 = (1/2)*_c1_0*phi_dmu0 - dpstar  # b21
+    _c1_18 = _c1_0*phi_dmu0
+    Y1_2 = DT_2*Phi_n + (1/2)*_c1_18 - dpstar  # b22.1
+    Y2_2 = Phi_n*a0_2 + (3/20)*_c1_18*_c1_9  # b22.2
+    D_1 = Y1_1*_c1_16  # 4.13
+    D_2 = _c1_17*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    _out = {
+        'theta': theta,
+        'tau0': 1,
+        'gamma': gamma,
+        'gamma0': gamma,
+        'zeta': zeta,
+        'zeta0': zeta,
+        'nu1': nu1,
+        'nu2': nu2,
+        'nu3': nu3,
+        'nu4': nu4,
+        'nu5': nu5,
+        'nu6': nu6,
+        'D0_1': D0_1,
+        'D0_2': D0_2,
+        'D_1': D_1,
+        'D_2': D_2,
+        'DT_1': 0,
+        'DT_2': DT_2,
+        'DU_1': 0,
+        'DU_2': 0,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(alpha, phi, tex):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['theta']
+
+
+def tau0(alpha, phi, tex):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['tau0']
+
+
+def gamma(alpha, phi, tex):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['gamma']
+
+
+def gamma0(alpha, phi, tex):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['gamma0']
+
+
+def zeta(alpha, phi, tex):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['zeta']
+
+
+def zeta0(alpha, phi, tex):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['zeta0']
+
+
+def nu1(alpha, phi, tex):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['nu1']
+
+
+def nu2(alpha, phi, tex):
+    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['nu2']
+
+
+def nu3(alpha, phi, tex):
+    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['nu3']
+
+
+def nu4(alpha, phi, tex):
+    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['nu4']
+
+
+def nu5(alpha, phi, tex):
+    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['nu5']
+
+
+def nu6(alpha, phi, tex):
+    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['nu6']
+
+
+def D0_1(alpha, phi, tex):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['D0_1']
+
+
+def D0_2(alpha, phi, tex):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['D0_2']
+
+
+def D_1(alpha, phi, tex):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['D_1']
+
+
+def D_2(alpha, phi, tex):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['D_2']
+
+
+def DT_1(alpha, phi, tex):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['DT_1']
+
+
+def DT_2(alpha, phi, tex):
+    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['DT_2']
+
+
+def DU_1(alpha, phi, tex):
+    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['DU_1']
+
+
+def DU_2(alpha, phi, tex):
+    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['DU_2']

@@ -1,0 +1,244 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "limits_mass_ratio_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Elastic suspension at finite density, d = 3: leading order of each coefficient as mu -> 0
+(suffix _lorentz) and mu -> oo (suffix _brownian); the coefficient of mu^k in the other quantities.
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+* ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``D0_1_lorentz``
+* ``D0_2_lorentz``
+* ``D_1_lorentz``
+* ``D_2_lorentz``
+* ``DT_1_lorentz``
+* ``DT_2_lorentz``
+* ``DU_1_lorentz``
+* ``DU_2_lorentz``
+* ``D0_1_brownian``
+* ``D0_2_brownian``
+* ``D_1_brownian``
+* ``D_2_brownian``
+* ``DT_1_brownian``
+* ``DT_2_brownian``
+* ``DU_1_brownian``
+* ``DU_2_brownian``
+"""
+
+import numpy
+
+SCENE = 'limits_mass_ratio_d3'
+OUTPUT_KEYS = ('D0_1_lorentz', 'D0_2_lorentz', 'D_1_lorentz', 'D_2_lorentz', 'DT_1_lorentz', 'DT_2_lorentz', 'DU_1_lorentz', 'DU_2_lorentz', 'D0_1_brownian', 'D0_2_brownian', 'D_1_brownian', 'D_2_brownian', 'DT_1_brownian', 'DT_2_brownian', 'DU_1_brownian', 'DU_2_brownian')
+OPERATION_COUNT = 151  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(mu, omega, phi, tex):
+    """All outputs of the scene 'limits_mass_ratio_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'phi': phi, 'tex': tex})
+    mu = _args['mu']
+    omega = _args['omega']
+    phi = _args['phi']
+    tex = _args['tex']
+    _c0_0 = omega + 1
+    _c0_1 = _c0_0**2
+    _c0_2 = phi - 1
+    _c0_3 = _c0_2**3
+    _c0_4 = _c0_3**(-1.0)
+    _c0_5 = phi**2
+    _c0_6 = omega**2
+    _c0_7 = _c0_5*_c0_6
+    _c0_8 = _c0_2**2
+    chi0 = _c0_4*(3*_c0_0*_c0_2*omega*phi - _c0_1*_c0_8 - 2*_c0_7)/_c0_1  # 5.2
+    _c0_9 = _c0_2**4
+    R = (1/2)*(_c0_9*(-3*numpy.sqrt(phi) - 2) - 20*phi)/_c0_2  # 2.10
+    _c0_10 = omega*phi
+    R0 = R + (1/500)*(R - 1)*(omega - 1)*(_c0_10*(5669*_c0_5 - 4548*phi + 1330) + 500)  # 2.21
+    lambda_ = (1/12)*numpy.sqrt(2)*numpy.pi*R/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_11 = phi - 2
+    _c0_12 = 2*phi
+    _c0_13 = _c0_11*_c0_12
+    pstar = _c0_4*(_c0_13 + _c0_3)  # 3.15
+    _c0_14 = 3*phi
+    dpstar = (_c0_12*(-_c0_11*_c0_14 + 2*_c0_8) + _c0_13*_c0_2 + _c0_9)/_c0_9
+    _c0_15 = 4*phi
+    _c0_16 = phi**3
+    _c0_17 = 3*omega
+    _c0_18 = omega**3
+    _c0_19 = 3*_c0_6
+    _c0_20 = 3*_c0_5
+    phi_dmu0 = phi*(-6*_c0_10 + _c0_14*_c0_6 - _c0_14 + _c0_15*_c0_18 - 2*_c0_16*_c0_18 + _c0_16*_c0_19 - _c0_16 + _c0_17*_c0_5 + _c0_17 + _c0_18*_c0_20 + _c0_18 + _c0_19 + _c0_20 - 9*_c0_7 + 1)/(-_c0_15 - 4*_c0_16 + 6*_c0_5 + phi**4 + 1)  # 5.3
+    shift_T = 2*lambda_
+    _out = {
+        'D0_1_lorentz': R*mu/(R0*lambda_*omega),
+        'D0_2_lorentz': R*mu/(R0*lambda_*omega),
+        'D_1_lorentz': R*mu*phi_dmu0/(R0*lambda_*omega),
+        'D_2_lorentz': R*mu*phi_dmu0/(R0*lambda_*omega),
+        'DT_1_lorentz': R*mu**2*(chi0*omega**3*phi + 3*chi0*omega**2*phi + 3*chi0*omega*phi + chi0*phi - pstar)/(R0*lambda_*omega),
+        'DT_2_lorentz': R*mu**2*(chi0*omega**3*phi + 3*chi0*omega**2*phi + 3*chi0*omega*phi + chi0*phi - pstar)/(R0*lambda_*omega),
+        'DU_1_lorentz': 1,
+        'DU_2_lorentz': 1,
+        'D0_1_brownian': 3*R*mu/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
+        'D0_2_brownian': 3*R*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
+        'D_1_brownian': -3*R*dpstar*mu**2/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
+        'D_2_brownian': -3*R*dpstar*mu**2*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
+        'DT_1_brownian': mu*pstar/shift_T,
+        'DT_2_brownian': mu*pstar/shift_T,
+        'DU_1_brownian': -3*R*lambda_*mu/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
+        'DU_2_brownian': -3*R*lambda_*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def D0_1_lorentz(mu, omega, phi, tex):
+    """Output ``D0_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D0_1_lorentz']
+
+
+def D0_2_lorentz(mu, omega, phi, tex):
+    """Output ``D0_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D0_2_lorentz']
+
+
+def D_1_lorentz(mu, omega, phi, tex):
+    """Output ``D_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D_1_lorentz']
+
+
+def D_2_lorentz(mu, omega, phi, tex):
+    """Output ``D_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D_2_lorentz']
+
+
+def DT_1_lorentz(mu, omega, phi, tex):
+    """Output ``DT_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DT_1_lorentz']
+
+
+def DT_2_lorentz(mu, omega, phi, tex):
+    """Output ``DT_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DT_2_lorentz']
+
+
+def DU_1_lorentz(mu, omega, phi, tex):
+    """Output ``DU_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DU_1_lorentz']
+
+
+def DU_2_lorentz(mu, omega, phi, tex):
+    """Output ``DU_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DU_2_lorentz']
+
+
+def D0_1_brownian(mu, omega, phi, tex):
+    """Output ``D0_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D0_1_brownian']
+
+
+def D0_2_brownian(mu, omega, phi, tex):
+    """Output ``D0_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D0_2_brownian']
+
+
+def D_1_brownian(mu, omega, phi, tex):
+    """Output ``D_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D_1_brownian']
+
+
+def D_2_brownian(mu, omega, phi, tex):
+    """Output ``D_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['D_2_brownian']
+
+
+def DT_1_brownian(mu, omega, phi, tex):
+    """Output ``DT_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DT_1_brownian']
+
+
+def DT_2_brownian(mu, omega, phi, tex):
+    """Output ``DT_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DT_2_brownian']
+
+
+def DU_1_brownian(mu, omega, phi, tex):
+    """Output ``DU_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DU_1_brownian']
+
+
+def DU_2_brownian(mu, omega, phi, tex):
+    """Output ``DU_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['DU_2_brownian']

@@ -1,0 +1,167 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "limits_weakly_inelastic_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Dilute, mechanically equivalent tracer, d = 3, to first order in 1 - alpha: value at alpha = 1
+plus (alpha - 1) * slope (outputs <key> and <key>_slope).
+
+Inputs (valid ranges):
+
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``theta_slope``
+* ``D0_1``
+* ``D0_1_slope``
+* ``D0_2``
+* ``D0_2_slope``
+* ``D_1``
+* ``D_1_slope``
+* ``D_2``
+* ``D_2_slope``
+"""
+
+import numpy
+
+SCENE = 'limits_weakly_inelastic_d3'
+OUTPUT_KEYS = ('theta', 'theta_slope', 'D0_1', 'D0_1_slope', 'D0_2', 'D0_2_slope', 'D_1', 'D_1_slope', 'D_2', 'D_2_slope')
+OPERATION_COUNT = 0  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+_EPS = numpy.finfo(numpy.float64).eps
+
+
+def _as_array(name, value):
+    try:
+        x = numpy.asarray(value, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    return x
+
+
+def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+    if numpy.isnan(x).any():
+        raise ValueError(f"{name} contains NaN; valid range is {interval}")
+    bad = (x <= lo) if lo_open else (x < lo)
+    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    if bad.any():
+        first = float(x[bad].flat[0]) if x.ndim else float(x)
+        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
+
+
+def _prepare(args):
+    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+    arrays = {}
+    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+        x = _as_array(name, args[name])
+        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        arrays[name] = x
+    try:
+        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
+        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
+    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
+
+
+def _monotone_newton(fun, x, maxiter=200):
+    """Newton's method for f(x) = 0 from a start to the right of the root of a function
+    that is convex and increasing there: the iterates decrease monotonically to the root.
+    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
+    once the step turns non-positive: in exact arithmetic every step is positive, so a
+    non-positive one means the rounding noise of f has been reached (without this test an
+    element can cycle between two neighbouring floats).  Elements stop independently, so a
+    result does not depend on the other elements of the batch."""
+    done = numpy.zeros(numpy.shape(x), dtype=bool)
+    for _ in range(maxiter):
+        f, fp = fun(x)
+        step = numpy.where(done, 0.0, f / fp)
+        x = x - step
+        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
+        if done.all():
+            return x
+    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
+
+
+def evaluate(alpha, lam):
+    """All outputs of the scene 'limits_weakly_inelastic_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare({'alpha': alpha, 'lam': lam})
+    alpha = _args['alpha']
+    lam = _args['lam']
+    _out = {
+        'theta': 1 + (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(alpha - 1)/lam,
+        'theta_slope': (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)/lam,
+        'D0_1': -3*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(alpha - 1)/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi))**2 + 3/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi)),
+        'D0_1_slope': -3*numpy.sqrt(2)*numpy.sqrt(numpy.pi)/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi))**2,
+        'D0_2': 3*(alpha - 1)*(-4050*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**2 - 7740*numpy.pi*lam - 1483*numpy.sqrt(2)*numpy.pi**(3/2))/(36450*lam**4 + 144990*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**3 + 413649*numpy.pi*lam**2 + 249168*numpy.sqrt(2)*numpy.pi**(3/2)*lam + 107648*numpy.pi**2) + 3*(90*lam + 59*numpy.sqrt(2)*numpy.sqrt(numpy.pi))/(270*lam**2 + 537*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam + 464*numpy.pi),
+        'D0_2_slope': 3*(-4050*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**2 - 7740*numpy.pi*lam - 1483*numpy.sqrt(2)*numpy.pi**(3/2))/(36450*lam**4 + 144990*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**3 + 413649*numpy.pi*lam**2 + 249168*numpy.sqrt(2)*numpy.pi**(3/2)*lam + 107648*numpy.pi**2),
+        'D_1': 3*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(alpha - 1)/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi))**2 - 3/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi)),
+        'D_1_slope': 3*numpy.sqrt(2)*numpy.sqrt(numpy.pi)/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi))**2,
+        'D_2': 6*(alpha - 1)*(123018750*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**6 + 740846250*numpy.pi*lam**5 + 209010375*numpy.sqrt(2)*numpy.pi**(3/2)*lam**4 - 2110868775*numpy.pi**2*lam**3 - 2208905640*numpy.sqrt(2)*numpy.pi**(5/2)*lam**2 - 1536695808*numpy.pi**3*lam - 176156672*numpy.sqrt(2)*numpy.pi**(7/2))/(2214337500*lam**8 + 13359836250*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**7 + 55592993250*numpy.pi*lam**6 + 28756820475*numpy.sqrt(2)*numpy.pi**(3/2)*lam**5 - 125820118800*numpy.pi**2*lam**4 - 232475128704*numpy.sqrt(2)*numpy.pi**(5/2)*lam**3 - 322679052288*numpy.pi**3*lam**2 - 104003469312*numpy.sqrt(2)*numpy.pi**(7/2)*lam - 25573720064*numpy.pi**4) + 3*(-90*lam - 59*numpy.sqrt(2)*numpy.sqrt(numpy.pi))/(270*lam**2 + 537*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam + 464*numpy.pi),
+        'D_2_slope': 6*(123018750*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**6 + 740846250*numpy.pi*lam**5 + 209010375*numpy.sqrt(2)*numpy.pi**(3/2)*lam**4 - 2110868775*numpy.pi**2*lam**3 - 2208905640*numpy.sqrt(2)*numpy.pi**(5/2)*lam**2 - 1536695808*numpy.pi**3*lam - 176156672*numpy.sqrt(2)*numpy.pi**(7/2))/(2214337500*lam**8 + 13359836250*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**7 + 55592993250*numpy.pi*lam**6 + 28756820475*numpy.sqrt(2)*numpy.pi**(3/2)*lam**5 - 125820118800*numpy.pi**2*lam**4 - 232475128704*numpy.sqrt(2)*numpy.pi**(5/2)*lam**3 - 322679052288*numpy.pi**3*lam**2 - 104003469312*numpy.sqrt(2)*numpy.pi**(7/2)*lam - 25573720064*numpy.pi**4),
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(alpha, lam):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['theta']
+
+
+def theta_slope(alpha, lam):
+    """Output ``theta_slope`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['theta_slope']
+
+
+def D0_1(alpha, lam):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D0_1']
+
+
+def D0_1_slope(alpha, lam):
+    """Output ``D0_1_slope`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D0_1_slope']
+
+
+def D0_2(alpha, lam):
+    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D0_2']
+
+
+def D0_2_slope(alpha, lam):
+    """Output ``D0_2_slope`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D0_2_slope']
+
+
+def D_1(alpha, lam):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D_1']
+
+
+def D_1_slope(alpha, lam):
+    """Output ``D_1_slope`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D_1_slope']
+
+
+def D_2(alpha, lam):
+    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D_2']
+
+
+def D_2_slope(alpha, lam):
+    """Output ``D_2_slope`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['D_2_slope']
