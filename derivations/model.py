@@ -334,6 +334,13 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     # tau0 d zeta0/d tau0 = -beta d zeta0/d beta
     dth = dth.subs(sp.Derivative(Z0(t0), t0), -beta_dzeta0 / t0).xreplace(back)
     Dth = define("Delta_theta0", sp.factor(dth), "d4", latex=r"\Delta_{\theta,0}")
+    # linear relaxation rates of theta and tau0 at the steady state (docs/resonance.md): the
+    # denominator of d4 is C - A, so Delta_theta0 has a pole where relax_ratio = C/A = 1
+    A_rate, C_rate = steady.relaxation_rates(Omega, Omega0, th, t0)
+    relax_A = define("relax_A", sp.factor(A_rate.xreplace(back)), latex="A")
+    relax_C = define("relax_C", sp.factor(C_rate.subs(sp.Derivative(Z0(t0), t0), -beta_dzeta0 / t0).xreplace(back)),
+                     latex="C")
+    relax_ratio = define("relax_ratio", relax_C / relax_A, latex=r"C/A")
 
     def dphi(e):  # phi d/dphi at fixed theta, tau0: phi enters through lambda, lambda0, chi, chi0
         e = e.subs(Z0(t0), z0)
@@ -409,6 +416,13 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     for i in range(1, 7):
         out[f"nu{i}"] = S[f"nu{i}"]
     out.update({"D0_1": D01, "D0_2": D02, "D_1": D1, "D_2": D2, "DT_1": DT1, "DT_2": DT2, "DU_1": DU1, "DU_2": DU2})
+    out["relax_ratio"] = relax_ratio
+    # segregation factor 8.3, Lambda = Lambda_k + g* Lambda_g_k (thermal-diffusion segregation)
+    for k, (DT_, D0_, D_) in {1: (DT1, D01, D1), 2: (DT2, D02, D2)}.items():
+        out[f"Lambda_{k}"] = define(f"Lambda_{k}", (dpstar * DT_ - (D0_ + D_) * pstar) / (dpstar * D0_), "8.3",
+                                    latex=rf"\Lambda[{k}]")
+        out[f"Lambda_g_{k}"] = define(f"Lambda_g_{k}", -(D0_ + D_) / (dpstar * D0_), "8.3",
+                                      latex=rf"\partial_{{g^*}}\Lambda[{k}]")
     return SimpleNamespace(steps=steps, outputs=out, symbols=S, systems={"DT": sysT, "D0": sys0, "DU": sysU})
 
 
@@ -448,7 +462,7 @@ def disk_scene() -> Scene:
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0")] + [
         Param(phi, 0.0, 0.8, doc="solid area fraction (2.9, d = 2); the contact values diverge at 1"),
         PARAMS["lam"], PARAMS["lam0"]]
-    outputs = {k: v for k, v in ns.outputs.items() if k not in ("D_1", "D_2")}
+    outputs = {k: v for k, v in ns.outputs.items() if not k.startswith(("D_", "Lambda"))}
     return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, outputs)
 
 

@@ -35,13 +35,18 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``relax_ratio``
+* ``Lambda_1``
+* ``Lambda_g_1``
+* ``Lambda_2``
+* ``Lambda_g_2``
 """
 
 import numpy
 
 SCENE = 'limits_dilute_elastic_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 273  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 290  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -148,27 +153,39 @@ def evaluate(mu, omega, lam):
     nu6 = -1/5*_c0_14*_c0_15*(2*M + _c0_6 - 1)*(8*M + 8*_c0_5 + 1)  # b13
     _c0_21 = -lam + lambda0
     _c0_22 = 2*lam
-    Delta_theta0 = 2*_c0_21/(_c0_22 + beta_dzeta0 - 2*lambda0)  # d4
+    _c0_23 = beta_dzeta0 - 2*lambda0
+    Delta_theta0 = 2*_c0_21/(_c0_22 + _c0_23)  # d4
+    relax_A = -_c0_22
+    relax_C = _c0_23
+    relax_ratio = relax_C/relax_A
     a_star = 15/(16*numpy.sqrt(2)*_c0_8 + 15*lam)  # a5
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
     shift_T = _c0_22
-    _c0_23 = -mu
-    X1 = Delta_theta0 - _c0_2 + _c0_23 + _c0_2/M  # b16
+    _c0_24 = -mu
+    X1 = Delta_theta0 - _c0_2 + _c0_24 + _c0_2/M  # b16
     X2 = _c0_5*(Delta_theta0*_c0_5 - M + 1)/M0**2  # b17
     DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c0_24 = nu2*nu5
-    _c0_25 = L11*L22
-    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_24 - _c0_25 - shift_T**2)  # b18
-    _c0_26 = L11**(-1.0)
-    D0_1 = _c0_26  # 4.12
-    _c0_27 = L22/(-_c0_24 + _c0_25)
-    D0_2 = _c0_27  # b20
-    DU_1 = _c0_21*_c0_26  # 4.14
-    DU_2 = _c0_21*_c0_27  # b25
-    Y1_1 = _c0_23  # b21
-    D_1 = Y1_1*_c0_26  # 4.13
-    D_2 = Y1_1*_c0_27  # b22
+    _c0_25 = nu2*nu5
+    _c0_26 = L11*L22
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_25 - _c0_26 - shift_T**2)  # b18
+    _c0_27 = L11**(-1.0)
+    D0_1 = _c0_27  # 4.12
+    _c0_28 = L22/(-_c0_25 + _c0_26)
+    D0_2 = _c0_28  # b20
+    DU_1 = _c0_21*_c0_27  # 4.14
+    DU_2 = _c0_21*_c0_28  # b25
+    Y1_1 = _c0_24  # b21
+    D_1 = Y1_1*_c0_27  # 4.13
+    D_2 = Y1_1*_c0_28  # b22
+    _c0_29 = D0_1**(-1.0)
+    _c0_30 = D0_1 + D_1
+    Lambda_1 = _c0_29*(DT_1 - _c0_30)  # 8.3
+    Lambda_g_1 = -_c0_29*_c0_30  # 8.3
+    _c0_31 = D0_2**(-1.0)
+    _c0_32 = D0_2 + D_2
+    Lambda_2 = _c0_31*(DT_2 - _c0_32)  # 8.3
+    Lambda_g_2 = -_c0_31*_c0_32  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -190,6 +207,11 @@ def evaluate(mu, omega, lam):
         'DT_2': DT_2,
         'DU_1': DU_1,
         'DU_2': DU_2,
+        'relax_ratio': relax_ratio,
+        'Lambda_1': Lambda_1,
+        'Lambda_g_1': Lambda_g_1,
+        'Lambda_2': Lambda_2,
+        'Lambda_g_2': Lambda_g_2,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -292,3 +314,28 @@ def DU_1(mu, omega, lam):
 def DU_2(mu, omega, lam):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, lam)['DU_2']
+
+
+def relax_ratio(mu, omega, lam):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['relax_ratio']
+
+
+def Lambda_1(mu, omega, lam):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega, lam):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['Lambda_g_1']
+
+
+def Lambda_2(mu, omega, lam):
+    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['Lambda_2']
+
+
+def Lambda_g_2(mu, omega, lam):
+    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['Lambda_g_2']

@@ -34,13 +34,18 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``relax_ratio``
+* ``Lambda_1``
+* ``Lambda_g_1``
+* ``Lambda_2``
+* ``Lambda_g_2``
 """
 
 import numpy
 
 SCENE = 'limits_dilute_equivalent_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 188  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 217  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -120,42 +125,52 @@ def evaluate(alpha, lam):
         return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
     theta = (u_theta + 1)**(-2.0)  # 2.18
-    gamma = lam/numpy.sqrt(theta)
-    _c1_0 = alpha + 1
-    _c1_1 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)
-    _c1_2 = _c1_0*_c1_1
-    nu1 = (2/3)*_c1_2  # b3
-    nu2 = (1/6)*_c1_2  # b4
-    nu3 = -1/6*_c1_0*_c1_1  # b5
-    _c1_3 = alpha**2
-    nu4 = (1/60)*_c1_2*(12*_c1_3 - 51*alpha + 98)  # b11
-    nu5 = (1/15)*_c1_2*(4*_c1_3 - 11*alpha + 8)  # b12
-    nu6 = -1/20*_c1_2*alpha*(4*alpha + 5)  # b13
-    nu_kappa = -1/30*_c1_2*(33*alpha - 49)  # a7
-    _c1_4 = 2*gamma
-    a_star = 2/(_c1_4 + 2*nu_kappa - 3*zeta)  # a5
-    _c1_5 = 3*gamma
-    c_star = a_star*zeta/(_c1_5 + nu_kappa)  # a6
+    _c1_0 = lam/numpy.sqrt(theta)
+    gamma = _c1_0
+    _c1_1 = alpha + 1
+    _c1_2 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)
+    _c1_3 = _c1_1*_c1_2
+    _c1_4 = (1/6)*_c1_3
+    beta_dzeta0 = _c1_4*(-alpha - 3)
+    nu1 = (2/3)*_c1_3  # b3
+    nu2 = _c1_4  # b4
+    nu3 = -1/6*_c1_1*_c1_2  # b5
+    _c1_5 = alpha**2
+    nu4 = (1/60)*_c1_3*(12*_c1_5 - 51*alpha + 98)  # b11
+    nu5 = (1/15)*_c1_3*(4*_c1_5 - 11*alpha + 8)  # b12
+    nu6 = -1/20*_c1_3*alpha*(4*alpha + 5)  # b13
+    relax_A = lam*(theta - 3)/theta**(3/2)
+    relax_C = -2*_c1_0 + beta_dzeta0 - zeta
+    relax_ratio = relax_C/relax_A
+    nu_kappa = -1/30*_c1_3*(33*alpha - 49)  # a7
+    _c1_6 = 2*gamma
+    a_star = 2/(_c1_6 + 2*nu_kappa - 3*zeta)  # a5
+    _c1_7 = 3*gamma
+    c_star = a_star*zeta/(_c1_7 + nu_kappa)  # a6
     L11 = gamma + nu1
-    _c1_6 = _c1_4/theta
-    L21 = _c1_4 - _c1_6 + nu5  # b15
-    L22 = _c1_5 + nu4
-    shift_T = _c1_6 + (1/2)*zeta
-    _c1_7 = a_star*nu3
-    _c1_8 = a_star*nu6
-    _c1_9 = L21*nu2
-    _c1_10 = L11*L22
-    _c1_11 = (L11*shift_T + L22*shift_T - _c1_10 + _c1_9 - shift_T**2)**(-1.0)
-    DT_2 = _c1_11*(L22*_c1_7 - _c1_7*shift_T - _c1_8*nu2 + nu2)  # b18
-    a0_2 = _c1_11*(L11*a_star*nu6 - L11 - L21*_c1_7 - _c1_8*shift_T + shift_T)  # b22.3
-    _c1_12 = L11**(-1.0)
-    D0_1 = _c1_12  # 4.12
-    _c1_13 = (_c1_10 - _c1_9)**(-1.0)
-    D0_2 = L22*_c1_13  # b20
+    _c1_8 = _c1_6/theta
+    L21 = _c1_6 - _c1_8 + nu5  # b15
+    L22 = _c1_7 + nu4
+    shift_T = _c1_8 + (1/2)*zeta
+    _c1_9 = a_star*nu3
+    _c1_10 = a_star*nu6
+    _c1_11 = L21*nu2
+    _c1_12 = L11*L22
+    _c1_13 = (L11*shift_T + L22*shift_T + _c1_11 - _c1_12 - shift_T**2)**(-1.0)
+    DT_2 = _c1_13*(L22*_c1_9 - _c1_10*nu2 - _c1_9*shift_T + nu2)  # b18
+    a0_2 = _c1_13*(L11*a_star*nu6 - L11 - L21*_c1_9 - _c1_10*shift_T + shift_T)  # b22.3
+    _c1_14 = L11**(-1.0)
+    D0_1 = _c1_14  # 4.12
+    _c1_15 = (-_c1_11 + _c1_12)**(-1.0)
+    D0_2 = L22*_c1_15  # b20
     Y1_2 = DT_2*zeta - 1  # b22.1
     Y2_2 = a0_2*zeta  # b22.2
-    D_1 = -_c1_12  # 4.13
-    D_2 = _c1_13*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    D_1 = -_c1_14  # 4.13
+    D_2 = _c1_15*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    _c1_16 = D0_2**(-1.0)
+    _c1_17 = D0_2 + D_2
+    Lambda_2 = _c1_16*(DT_2 - _c1_17)  # 8.3
+    Lambda_g_2 = -_c1_16*_c1_17  # 8.3
     _out = {
         'theta': theta,
         'tau0': 1,
@@ -177,6 +192,11 @@ def evaluate(alpha, lam):
         'DT_2': DT_2,
         'DU_1': 0,
         'DU_2': 0,
+        'relax_ratio': relax_ratio,
+        'Lambda_1': 0,
+        'Lambda_g_1': 0,
+        'Lambda_2': Lambda_2,
+        'Lambda_g_2': Lambda_g_2,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -279,3 +299,28 @@ def DU_1(alpha, lam):
 def DU_2(alpha, lam):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(alpha, lam)['DU_2']
+
+
+def relax_ratio(alpha, lam):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['relax_ratio']
+
+
+def Lambda_1(alpha, lam):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['Lambda_1']
+
+
+def Lambda_g_1(alpha, lam):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['Lambda_g_1']
+
+
+def Lambda_2(alpha, lam):
+    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['Lambda_2']
+
+
+def Lambda_g_2(alpha, lam):
+    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['Lambda_g_2']

@@ -6,6 +6,7 @@
 
 """Dilute elastic tracer without bath (lambda -> 0), d = 3: the classical elastic hard-sphere
 mixture; D0*[2]/D0*[1] = 1/(1 - 1/(30 mu^2 + 16 mu + 13)) (4.18 at gamma0* = 0).
+Undefined in this limit (left out): relax_ratio.
 
 Inputs (valid ranges):
 
@@ -34,13 +35,17 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``Lambda_1``
+* ``Lambda_g_1``
+* ``Lambda_2``
+* ``Lambda_g_2``
 """
 
 import numpy
 
 SCENE = 'limits_elastic_bath_free_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 209  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 218  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -153,6 +158,11 @@ def evaluate(mu, omega):
     Y1_1 = -mu  # b21
     D_1 = Y1_1*_c0_20  # 4.13
     D_2 = Y1_1*_c0_23  # b22
+    Lambda_g_1 = (-D0_1 - D_1)/D0_1  # 8.3
+    _c0_24 = D0_2**(-1.0)
+    _c0_25 = D0_2 + D_2
+    Lambda_2 = _c0_24*(DT_2 - _c0_25)  # 8.3
+    Lambda_g_2 = -_c0_24*_c0_25  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -174,6 +184,10 @@ def evaluate(mu, omega):
         'DT_2': DT_2,
         'DU_1': 0,
         'DU_2': 0,
+        'Lambda_1': 0,
+        'Lambda_g_1': Lambda_g_1,
+        'Lambda_2': Lambda_2,
+        'Lambda_g_2': Lambda_g_2,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -276,3 +290,23 @@ def DU_1(mu, omega):
 def DU_2(mu, omega):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega)['DU_2']
+
+
+def Lambda_1(mu, omega):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['Lambda_g_1']
+
+
+def Lambda_2(mu, omega):
+    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['Lambda_2']
+
+
+def Lambda_g_2(mu, omega):
+    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['Lambda_g_2']

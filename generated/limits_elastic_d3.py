@@ -36,13 +36,18 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``relax_ratio``
+* ``Lambda_1``
+* ``Lambda_g_1``
+* ``Lambda_2``
+* ``Lambda_g_2``
 """
 
 import numpy
 
 SCENE = 'limits_elastic_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 473  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 498  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -181,29 +186,42 @@ def evaluate(mu, omega, phi, tex):
     nu6 = -1/5*_c0_36*_c0_37*(2*M + _c0_28 - 1)*(8*M + 8*_c0_27 + 1)  # b13
     _c0_43 = lambda0 - lambda_
     _c0_44 = 2*lambda_
-    Delta_theta0 = 2*_c0_43/(_c0_44 + beta_dzeta0 - 2*lambda0)  # d4
+    _c0_45 = beta_dzeta0 - 2*lambda0
+    Delta_theta0 = 2*_c0_43/(_c0_44 + _c0_45)  # d4
+    relax_A = -_c0_44
+    relax_C = _c0_45
+    relax_ratio = relax_C/relax_A
     nu_kappa = (16/15)*_c0_14*_c0_30*chi  # a7
     a_star = ((12/5)*chi*phi + 1)/(lambda_ + nu_kappa)  # a5
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
     shift_T = _c0_44
-    _c0_45 = M0*_c0_6**3*chi0*phi
-    X1 = Delta_theta0 - _c0_15 + _c0_45 - mu*pstar + _c0_15/M  # b16
-    X2 = (1/5)*_c0_27*(5*Delta_theta0*_c0_27 - 5*M + 6*_c0_41*_c0_45*(4*M + 4*_c0_27 - 3) + 5)/M0**2  # b17
+    _c0_46 = M0*_c0_6**3*chi0*phi
+    X1 = Delta_theta0 - _c0_15 + _c0_46 - mu*pstar + _c0_15/M  # b16
+    X2 = (1/5)*_c0_27*(5*Delta_theta0*_c0_27 - 5*M + 6*_c0_41*_c0_46*(4*M + 4*_c0_27 - 3) + 5)/M0**2  # b17
     DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c0_46 = nu2*nu5
-    _c0_47 = L11*L22
-    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_46 - _c0_47 - shift_T**2)  # b18
-    _c0_48 = L11**(-1.0)
-    D0_1 = _c0_48  # 4.12
-    _c0_49 = L22/(-_c0_46 + _c0_47)
-    D0_2 = _c0_49  # b20
-    DU_1 = _c0_43*_c0_48  # 4.14
-    DU_2 = _c0_43*_c0_49  # b25
-    _c0_50 = M0*phi_dmu0
-    Y1_1 = _c0_15*_c0_50 + _c0_50 - dpstar*mu  # b21
-    D_1 = Y1_1*_c0_48  # 4.13
-    D_2 = Y1_1*_c0_49  # b22
+    _c0_47 = nu2*nu5
+    _c0_48 = L11*L22
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_47 - _c0_48 - shift_T**2)  # b18
+    _c0_49 = L11**(-1.0)
+    D0_1 = _c0_49  # 4.12
+    _c0_50 = L22/(-_c0_47 + _c0_48)
+    D0_2 = _c0_50  # b20
+    DU_1 = _c0_43*_c0_49  # 4.14
+    DU_2 = _c0_43*_c0_50  # b25
+    _c0_51 = M0*phi_dmu0
+    Y1_1 = _c0_15*_c0_51 + _c0_51 - dpstar*mu  # b21
+    D_1 = Y1_1*_c0_49  # 4.13
+    D_2 = Y1_1*_c0_50  # b22
+    _c0_52 = D0_1 + D_1
+    _c0_53 = dpstar**(-1.0)
+    _c0_54 = _c0_53/D0_1
+    Lambda_1 = _c0_54*(DT_1*dpstar - _c0_52*pstar)  # 8.3
+    Lambda_g_1 = -_c0_52*_c0_54  # 8.3
+    _c0_55 = D0_2 + D_2
+    _c0_56 = _c0_53/D0_2
+    Lambda_2 = _c0_56*(DT_2*dpstar - _c0_55*pstar)  # 8.3
+    Lambda_g_2 = -_c0_55*_c0_56  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -225,6 +243,11 @@ def evaluate(mu, omega, phi, tex):
         'DT_2': DT_2,
         'DU_1': DU_1,
         'DU_2': DU_2,
+        'relax_ratio': relax_ratio,
+        'Lambda_1': Lambda_1,
+        'Lambda_g_1': Lambda_g_1,
+        'Lambda_2': Lambda_2,
+        'Lambda_g_2': Lambda_g_2,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -327,3 +350,28 @@ def DU_1(mu, omega, phi, tex):
 def DU_2(mu, omega, phi, tex):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, phi, tex)['DU_2']
+
+
+def relax_ratio(mu, omega, phi, tex):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['relax_ratio']
+
+
+def Lambda_1(mu, omega, phi, tex):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega, phi, tex):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['Lambda_g_1']
+
+
+def Lambda_2(mu, omega, phi, tex):
+    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['Lambda_2']
+
+
+def Lambda_g_2(mu, omega, phi, tex):
+    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['Lambda_g_2']

@@ -41,13 +41,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``relax_ratio``
 """
 
 import numpy
 
 SCENE = 'tracer_d2'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 670  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio')
+OPERATION_COUNT = 688  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -166,85 +167,91 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
     tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
     _c2_0 = tau0**(-1.0)
     beta = _c2_0*mu  # 2.28
-    gamma0 = lam0/numpy.sqrt(theta)
-    _c2_1 = M*beta
-    _c2_2 = M*alpha0
-    _c2_3 = _c2_2*beta
-    _c2_4 = M + _c2_2
-    _c2_5 = _c2_1 + _c2_3 + _c2_4
-    _c2_6 = _c2_5 - 2
-    _c2_7 = beta + 1
-    _c2_8 = numpy.sqrt(_c2_7)
-    _c2_9 = numpy.sqrt(numpy.pi)
-    _c2_10 = (1/2)*omega + 1/2
-    _c2_11 = alpha0 + 1
-    _c2_12 = _c2_11*chi0
-    _c2_13 = _c2_10*_c2_12
-    _c2_14 = _c2_13*_c2_9
-    _c2_15 = M/numpy.sqrt(beta)
-    _c2_16 = _c2_14*_c2_15
-    _c2_17 = _c2_16*_c2_8
-    zeta0 = -_c2_17*_c2_6  # 2.25
-    _c2_18 = _c2_8**(-1.0)
-    _c2_19 = (1/2)*_c2_9
-    _c2_20 = _c2_13*_c2_18*_c2_19
-    _c2_21 = _c2_15*_c2_20
-    beta_dzeta0 = beta*((1/2)*M*_c2_10*_c2_11*_c2_6*_c2_8*_c2_9*chi0/beta**(3/2) - _c2_17*_c2_4 - _c2_21*_c2_6)
-    nu1 = _c2_17  # b3
-    nu2 = _c2_21  # b4
-    _c2_22 = M**2
-    _c2_23 = M0**(-1.0)
-    _c2_24 = _c2_22*_c2_23*beta**(5/2)
-    nu3 = -_c2_20*_c2_24  # b5
-    _c2_25 = _c2_7**(-3/2)
-    _c2_26 = 12*_c2_22
-    _c2_27 = beta**2
-    _c2_28 = 24*_c2_27
-    _c2_29 = 30*_c2_27
-    _c2_30 = 24*_c2_22
-    _c2_31 = _c2_30*beta
-    _c2_32 = _c2_22*alpha0
+    _c2_1 = numpy.sqrt(theta)
+    _c2_2 = _c2_1**(-1.0)
+    gamma0 = _c2_2*lam0
+    _c2_3 = M*beta
+    _c2_4 = M*alpha0
+    _c2_5 = _c2_4*beta
+    _c2_6 = M + _c2_4
+    _c2_7 = _c2_3 + _c2_5 + _c2_6
+    _c2_8 = _c2_7 - 2
+    _c2_9 = beta + 1
+    _c2_10 = numpy.sqrt(_c2_9)
+    _c2_11 = numpy.sqrt(numpy.pi)
+    _c2_12 = (1/2)*omega + 1/2
+    _c2_13 = alpha0 + 1
+    _c2_14 = _c2_13*chi0
+    _c2_15 = _c2_12*_c2_14
+    _c2_16 = _c2_11*_c2_15
+    _c2_17 = M/numpy.sqrt(beta)
+    _c2_18 = _c2_16*_c2_17
+    _c2_19 = _c2_10*_c2_18
+    zeta0 = -_c2_19*_c2_8  # 2.25
+    _c2_20 = _c2_10**(-1.0)
+    _c2_21 = (1/2)*_c2_11
+    _c2_22 = _c2_15*_c2_20*_c2_21
+    _c2_23 = _c2_17*_c2_22
+    beta_dzeta0 = beta*((1/2)*M*_c2_10*_c2_11*_c2_12*_c2_13*_c2_8*chi0/beta**(3/2) - _c2_19*_c2_6 - _c2_23*_c2_8)
+    nu1 = _c2_19  # b3
+    nu2 = _c2_23  # b4
+    _c2_24 = M**2
+    _c2_25 = M0**(-1.0)
+    _c2_26 = _c2_24*_c2_25*beta**(5/2)
+    nu3 = -_c2_22*_c2_26  # b5
+    _c2_27 = _c2_9**(-3/2)
+    _c2_28 = 12*_c2_24
+    _c2_29 = beta**2
+    _c2_30 = 24*_c2_29
+    _c2_31 = 30*_c2_29
+    _c2_32 = 24*_c2_24
     _c2_33 = _c2_32*beta
-    _c2_34 = alpha0**2
-    _c2_35 = _c2_26*_c2_34
-    nu4 = (1/8)*_c2_16*_c2_25*(-M*_c2_29 - 39*M - 69*_c2_1 - _c2_2*_c2_29 - 39*_c2_2 + _c2_26*_c2_27 + _c2_26 + _c2_27*_c2_35 + _c2_28*_c2_32 + _c2_28 - 69*_c2_3 + _c2_30*alpha0 + _c2_31*_c2_34 + _c2_31 + 48*_c2_33 + _c2_35 + 68*beta + 41)  # b11
-    _c2_36 = 8*beta
-    _c2_37 = 4*_c2_22
-    _c2_38 = 4*M
-    _c2_39 = 8*_c2_32
-    _c2_40 = _c2_22*_c2_36
-    _c2_41 = 4*_c2_2
-    _c2_42 = _c2_34*_c2_37
-    nu5 = (1/4)*_c2_16*_c2_18*(-13*M - 17*_c2_1 - 13*_c2_2 + _c2_27*_c2_37 - _c2_27*_c2_38 + _c2_27*_c2_39 - _c2_27*_c2_41 + _c2_27*_c2_42 - 17*_c2_3 + 16*_c2_33 + _c2_34*_c2_40 + _c2_36 + _c2_37 + _c2_39 + _c2_40 + _c2_42 + 11)  # b12
-    nu6 = -3/8*_c2_14*_c2_24*_c2_25*(_c2_5 - 1)*(4*_c2_1 + 4*_c2_3 + _c2_38 + _c2_41 + 1)  # b13
-    _c2_43 = tau0*theta
-    _c2_44 = theta**5
-    _c2_45 = theta**(11/2)
-    Delta_theta0 = -theta**3*(-_c2_43*lam + 3*lam*tau0 + lam0*tau0*theta - 3*lam0)/(-_c2_44*lam - 2*_c2_44*lam0 + _c2_45*beta_dzeta0 - _c2_45*zeta0 + 3*lam*theta**4)  # d4
-    _c2_46 = alpha + 1
-    nu_kappa = numpy.sqrt(2)*_c2_19*_c2_46*chi*(19/8 - 15/8*alpha)  # a7
-    a_star = ((3/8)*_c2_46**2*chi*phi*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
+    _c2_34 = _c2_24*alpha0
+    _c2_35 = _c2_34*beta
+    _c2_36 = alpha0**2
+    _c2_37 = _c2_28*_c2_36
+    nu4 = (1/8)*_c2_18*_c2_27*(-M*_c2_31 - 39*M + _c2_28*_c2_29 + _c2_28 + _c2_29*_c2_37 - 69*_c2_3 + _c2_30*_c2_34 + _c2_30 - _c2_31*_c2_4 + _c2_32*alpha0 + _c2_33*_c2_36 + _c2_33 + 48*_c2_35 + _c2_37 - 39*_c2_4 - 69*_c2_5 + 68*beta + 41)  # b11
+    _c2_38 = 8*beta
+    _c2_39 = 4*_c2_24
+    _c2_40 = 4*M
+    _c2_41 = 8*_c2_34
+    _c2_42 = _c2_24*_c2_38
+    _c2_43 = 4*_c2_4
+    _c2_44 = _c2_36*_c2_39
+    nu5 = (1/4)*_c2_18*_c2_20*(-13*M + _c2_29*_c2_39 - _c2_29*_c2_40 + _c2_29*_c2_41 - _c2_29*_c2_43 + _c2_29*_c2_44 - 17*_c2_3 + 16*_c2_35 + _c2_36*_c2_42 + _c2_38 + _c2_39 - 13*_c2_4 + _c2_41 + _c2_42 + _c2_44 - 17*_c2_5 + 11)  # b12
+    nu6 = -3/8*_c2_16*_c2_26*_c2_27*(_c2_7 - 1)*(4*_c2_3 + _c2_40 + _c2_43 + 4*_c2_5 + 1)  # b13
+    _c2_45 = tau0*theta
+    _c2_46 = theta**5
+    _c2_47 = theta**(11/2)
+    _c2_48 = 2*lam0
+    Delta_theta0 = -theta**3*(-_c2_45*lam + 3*lam*tau0 + lam0*tau0*theta - 3*lam0)/(-_c2_46*_c2_48 - _c2_46*lam + _c2_47*beta_dzeta0 - _c2_47*zeta0 + 3*lam*theta**4)  # d4
+    relax_A = lam*(theta - 3)/theta**(3/2)
+    relax_C = _c2_2*(_c2_1*beta_dzeta0 - _c2_1*zeta0 - _c2_48)
+    relax_ratio = relax_C/relax_A
+    _c2_49 = alpha + 1
+    nu_kappa = numpy.sqrt(2)*_c2_21*_c2_49*chi*(19/8 - 15/8*alpha)  # a7
+    a_star = ((3/8)*_c2_49**2*chi*phi*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
     L11 = gamma0 + nu1
-    _c2_47 = tau0**2
-    L12 = _c2_47*nu2
-    _c2_48 = M0**(-2.0)
-    _c2_49 = 2/theta
-    L21 = _c2_0*_c2_22*_c2_27*_c2_48*_c2_49*gamma0*(_c2_43 - 1) + nu5/_c2_47  # b15
+    _c2_50 = tau0**2
+    L12 = _c2_50*nu2
+    _c2_51 = M0**(-2.0)
+    _c2_52 = 2/theta
+    L21 = _c2_0*_c2_24*_c2_29*_c2_51*_c2_52*gamma0*(_c2_45 - 1) + nu5/_c2_50  # b15
     L22 = 3*gamma0 + nu4
-    shift_T = _c2_49*gamma + (1/2)*zeta
-    _c2_50 = _c2_10**2*phi
-    _c2_51 = Delta_theta0*_c2_1*theta - M + 1
-    X1 = 2*M0*_c2_12*_c2_50 - mu*pstar + _c2_51/(M*beta)  # b16
-    X2 = (3/2)*M**3*_c2_11**2*_c2_23*_c2_27*_c2_50*chi0*(2*M + 2*_c2_1 + 2*_c2_2 + 2*_c2_3 - 3) + _c2_1*_c2_48*_c2_51  # b17
+    shift_T = _c2_52*gamma + (1/2)*zeta
+    _c2_53 = _c2_12**2*phi
+    _c2_54 = Delta_theta0*_c2_3*theta - M + 1
+    X1 = 2*M0*_c2_14*_c2_53 - mu*pstar + _c2_54/(M*beta)  # b16
+    X2 = (3/2)*M**3*_c2_13**2*_c2_25*_c2_29*_c2_53*chi0*(2*M + 2*_c2_3 + 2*_c2_4 + 2*_c2_5 - 3) + _c2_3*_c2_51*_c2_54  # b17
     DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c2_52 = L12*L21
-    DT_2 = (-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_47*a_star*nu3 - X1*shift_T + _c2_47*a_star*nu3*shift_T)/(L11*L22 - L11*shift_T - L22*shift_T - _c2_52 + shift_T**2)  # b18
-    _c2_53 = L11**(-1.0)
-    D0_1 = _c2_53*tau0  # 4.12
-    _c2_54 = (L11*L22 - _c2_52)**(-1.0)
-    D0_2 = L22*_c2_54*tau0  # b20
-    DU_1 = _c2_53*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_54*(-L22*gamma + L22*gamma0)  # b25
+    _c2_55 = L12*L21
+    DT_2 = (-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_50*a_star*nu3 - X1*shift_T + _c2_50*a_star*nu3*shift_T)/(L11*L22 - L11*shift_T - L22*shift_T - _c2_55 + shift_T**2)  # b18
+    _c2_56 = L11**(-1.0)
+    D0_1 = _c2_56*tau0  # 4.12
+    _c2_57 = (L11*L22 - _c2_55)**(-1.0)
+    D0_2 = L22*_c2_57*tau0  # b20
+    DU_1 = _c2_56*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_57*(-L22*gamma + L22*gamma0)  # b25
     _out = {
         'theta': theta,
         'tau0': tau0,
@@ -264,6 +271,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
         'DT_2': DT_2,
         'DU_1': DU_1,
         'DU_2': DU_2,
+        'relax_ratio': relax_ratio,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -356,3 +364,8 @@ def DU_1(mu, omega, alpha, alpha0, phi, lam, lam0):
 def DU_2(mu, omega, alpha, alpha0, phi, lam, lam0):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DU_2']
+
+
+def relax_ratio(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['relax_ratio']

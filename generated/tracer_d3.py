@@ -44,13 +44,18 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``relax_ratio``
+* ``Lambda_1``
+* ``Lambda_g_1``
+* ``Lambda_2``
+* ``Lambda_g_2``
 """
 
 import numpy
 
 SCENE = 'tracer_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 1149  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 1187  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -212,112 +217,126 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
     tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
     _c2_0 = tau0**(-1.0)
     beta = _c2_0*mu  # 2.28
-    gamma0 = lambda0/numpy.sqrt(theta)
-    _c2_1 = M*beta
-    _c2_2 = M*alpha0
-    _c2_3 = _c2_2*beta
-    _c2_4 = M + _c2_2
-    _c2_5 = _c2_1 + _c2_3 + _c2_4
-    _c2_6 = _c2_5 - 2
-    _c2_7 = beta + 1
-    _c2_8 = numpy.sqrt(_c2_7)
-    _c2_9 = numpy.sqrt(numpy.pi)
-    _c2_10 = alpha0 + 1
-    _c2_11 = (1/2)*omega + 1/2
-    _c2_12 = _c2_11**2
-    _c2_13 = _c2_10*_c2_12*_c2_9*chi0
-    _c2_14 = M*_c2_13/numpy.sqrt(beta)
-    _c2_15 = (4/3)*_c2_14*_c2_8
-    zeta0 = -_c2_15*_c2_6  # 2.25
-    _c2_16 = _c2_8**(-1.0)
-    _c2_17 = (2/3)*_c2_16
-    _c2_18 = _c2_14*_c2_17
-    beta_dzeta0 = beta*((2/3)*M*_c2_10*_c2_12*_c2_6*_c2_8*_c2_9*chi0/beta**(3/2) - _c2_15*_c2_4 - _c2_18*_c2_6)
-    nu1 = _c2_15  # b3
-    nu2 = _c2_18  # b4
-    _c2_19 = M0**(-1.0)
-    _c2_20 = M**2
-    _c2_21 = _c2_13*_c2_20*beta**(5/2)
-    nu3 = -_c2_17*_c2_19*_c2_21  # b5
-    _c2_22 = _c2_7**(-3/2)
-    _c2_23 = 12*_c2_20
-    _c2_24 = beta**2
-    _c2_25 = M*_c2_24
-    _c2_26 = 24*_c2_20
-    _c2_27 = _c2_26*alpha0
-    _c2_28 = _c2_26*beta
-    _c2_29 = _c2_2*_c2_24
-    _c2_30 = _c2_20*beta
-    _c2_31 = _c2_30*alpha0
-    _c2_32 = alpha0**2
-    _c2_33 = _c2_23*_c2_32
-    nu4 = (2/15)*_c2_14*_c2_22*(-42*M - 75*_c2_1 - 42*_c2_2 + _c2_23*_c2_24 + _c2_23 + _c2_24*_c2_27 + _c2_24*_c2_33 + 30*_c2_24 - 33*_c2_25 + _c2_27 + _c2_28*_c2_32 + _c2_28 - 33*_c2_29 - 75*_c2_3 + 48*_c2_31 + _c2_33 + 82*beta + 49)  # b11
-    _c2_34 = 4*_c2_20
-    _c2_35 = 8*_c2_20
-    _c2_36 = _c2_35*alpha0
-    _c2_37 = _c2_35*beta
-    _c2_38 = _c2_32*_c2_34
-    nu5 = (4/15)*_c2_14*_c2_16*(-14*M - 19*_c2_1 - 14*_c2_2 + _c2_24*_c2_34 + _c2_24*_c2_36 + _c2_24*_c2_38 - 5*_c2_25 - 5*_c2_29 - 19*_c2_3 + 16*_c2_31 + _c2_32*_c2_37 + _c2_34 + _c2_36 + _c2_37 + _c2_38 + 10*beta + 13)  # b12
-    _c2_39 = _c2_19*(_c2_5 - 1)
-    nu6 = -2/5*_c2_21*_c2_22*_c2_39*(4*M + 4*_c2_1 + 4*_c2_2 + 4*_c2_3 + 1)  # b13
-    _c2_40 = theta**3
-    _c2_41 = tau0*theta
-    _c2_42 = theta**5
-    _c2_43 = theta**(11/2)
-    _c2_44 = 2*lambda0
-    _c2_45 = theta**4
-    Delta_theta0 = -_c2_40*(_c2_41*lambda0 - _c2_41*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_42*_c2_44 - _c2_42*lambda_ + _c2_43*beta_dzeta0 - _c2_43*zeta0 + 3*_c2_45*lambda_)  # d4
-    _c2_46 = theta**(7/2)
-    _c2_47 = _c2_46*zeta0
-    _c2_48 = _c2_40*_c2_44
-    _c2_49 = theta**2
-    _c2_50 = phi_dlnchi*zeta
-    _c2_51 = 2*lambda_*phi_dlnlam
-    _c2_52 = Delta_theta0*_c2_51
-    _c2_53 = _c2_51*tau0
-    phi_Delta_phi0 = -(Delta_theta0*_c2_50*theta**(9/2) - _c2_40*_c2_52 + _c2_40*_c2_53 + _c2_44*_c2_49*phi_dlnlam0 + _c2_45*_c2_52 + _c2_46*_c2_50*tau0 - _c2_47*phi_dlnchi0*tau0 - _c2_48*phi_dlnlam0*tau0 - _c2_49*_c2_53)/(_c2_46*beta_dzeta0 - _c2_47 - _c2_48)  # d5
-    _c2_54 = alpha + 1
-    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_54*_c2_9*chi*(49/16 - 33/16*alpha)  # a7
-    _c2_55 = chi*phi
-    a_star = ((3/5)*_c2_54**2*_c2_55*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
-    _c2_56 = theta**(-1.0)
-    Phi_n = -gamma*phi_dlnR*(2*_c2_56 - 2) + zeta*(phi_dlnchi + 1)
-    c_star = (Phi_n*a_star + (6/5)*_c2_54*_c2_55*alpha*(alpha - 1)*((1/2)*phi_dlnchi + 1))/(3*gamma + nu_kappa)  # a6
+    _c2_1 = numpy.sqrt(theta)
+    _c2_2 = _c2_1**(-1.0)
+    gamma0 = _c2_2*lambda0
+    _c2_3 = M*beta
+    _c2_4 = M*alpha0
+    _c2_5 = _c2_4*beta
+    _c2_6 = M + _c2_4
+    _c2_7 = _c2_3 + _c2_5 + _c2_6
+    _c2_8 = _c2_7 - 2
+    _c2_9 = beta + 1
+    _c2_10 = numpy.sqrt(_c2_9)
+    _c2_11 = numpy.sqrt(numpy.pi)
+    _c2_12 = alpha0 + 1
+    _c2_13 = (1/2)*omega + 1/2
+    _c2_14 = _c2_13**2
+    _c2_15 = _c2_11*_c2_12*_c2_14*chi0
+    _c2_16 = M*_c2_15/numpy.sqrt(beta)
+    _c2_17 = (4/3)*_c2_10*_c2_16
+    zeta0 = -_c2_17*_c2_8  # 2.25
+    _c2_18 = _c2_10**(-1.0)
+    _c2_19 = (2/3)*_c2_18
+    _c2_20 = _c2_16*_c2_19
+    beta_dzeta0 = beta*((2/3)*M*_c2_10*_c2_11*_c2_12*_c2_14*_c2_8*chi0/beta**(3/2) - _c2_17*_c2_6 - _c2_20*_c2_8)
+    nu1 = _c2_17  # b3
+    nu2 = _c2_20  # b4
+    _c2_21 = M0**(-1.0)
+    _c2_22 = M**2
+    _c2_23 = _c2_15*_c2_22*beta**(5/2)
+    nu3 = -_c2_19*_c2_21*_c2_23  # b5
+    _c2_24 = _c2_9**(-3/2)
+    _c2_25 = 12*_c2_22
+    _c2_26 = beta**2
+    _c2_27 = M*_c2_26
+    _c2_28 = 24*_c2_22
+    _c2_29 = _c2_28*alpha0
+    _c2_30 = _c2_28*beta
+    _c2_31 = _c2_26*_c2_4
+    _c2_32 = _c2_22*beta
+    _c2_33 = _c2_32*alpha0
+    _c2_34 = alpha0**2
+    _c2_35 = _c2_25*_c2_34
+    nu4 = (2/15)*_c2_16*_c2_24*(-42*M + _c2_25*_c2_26 + _c2_25 + _c2_26*_c2_29 + _c2_26*_c2_35 + 30*_c2_26 - 33*_c2_27 + _c2_29 - 75*_c2_3 + _c2_30*_c2_34 + _c2_30 - 33*_c2_31 + 48*_c2_33 + _c2_35 - 42*_c2_4 - 75*_c2_5 + 82*beta + 49)  # b11
+    _c2_36 = 4*_c2_22
+    _c2_37 = 8*_c2_22
+    _c2_38 = _c2_37*alpha0
+    _c2_39 = _c2_37*beta
+    _c2_40 = _c2_34*_c2_36
+    nu5 = (4/15)*_c2_16*_c2_18*(-14*M + _c2_26*_c2_36 + _c2_26*_c2_38 + _c2_26*_c2_40 - 5*_c2_27 - 19*_c2_3 - 5*_c2_31 + 16*_c2_33 + _c2_34*_c2_39 + _c2_36 + _c2_38 + _c2_39 - 14*_c2_4 + _c2_40 - 19*_c2_5 + 10*beta + 13)  # b12
+    _c2_41 = _c2_21*(_c2_7 - 1)
+    nu6 = -2/5*_c2_23*_c2_24*_c2_41*(4*M + 4*_c2_3 + 4*_c2_4 + 4*_c2_5 + 1)  # b13
+    _c2_42 = theta**3
+    _c2_43 = tau0*theta
+    _c2_44 = theta**5
+    _c2_45 = theta**(11/2)
+    _c2_46 = 2*lambda0
+    _c2_47 = theta**4
+    Delta_theta0 = -_c2_42*(_c2_43*lambda0 - _c2_43*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_44*_c2_46 - _c2_44*lambda_ + _c2_45*beta_dzeta0 - _c2_45*zeta0 + 3*_c2_47*lambda_)  # d4
+    relax_A = lambda_*(theta - 3)/theta**(3/2)
+    relax_C = _c2_2*(_c2_1*beta_dzeta0 - _c2_1*zeta0 - _c2_46)
+    relax_ratio = relax_C/relax_A
+    _c2_48 = theta**(7/2)
+    _c2_49 = _c2_48*zeta0
+    _c2_50 = _c2_42*_c2_46
+    _c2_51 = theta**2
+    _c2_52 = phi_dlnchi*zeta
+    _c2_53 = 2*lambda_*phi_dlnlam
+    _c2_54 = Delta_theta0*_c2_53
+    _c2_55 = _c2_53*tau0
+    phi_Delta_phi0 = -(Delta_theta0*_c2_52*theta**(9/2) - _c2_42*_c2_54 + _c2_42*_c2_55 + _c2_46*_c2_51*phi_dlnlam0 + _c2_47*_c2_54 + _c2_48*_c2_52*tau0 - _c2_49*phi_dlnchi0*tau0 - _c2_50*phi_dlnlam0*tau0 - _c2_51*_c2_55)/(_c2_48*beta_dzeta0 - _c2_49 - _c2_50)  # d5
+    _c2_56 = alpha + 1
+    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_11*_c2_56*chi*(49/16 - 33/16*alpha)  # a7
+    _c2_57 = chi*phi
+    a_star = ((3/5)*_c2_56**2*_c2_57*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
+    _c2_58 = theta**(-1.0)
+    Phi_n = -gamma*phi_dlnR*(2*_c2_58 - 2) + zeta*(phi_dlnchi + 1)
+    c_star = (Phi_n*a_star + (6/5)*_c2_56*_c2_57*alpha*(alpha - 1)*((1/2)*phi_dlnchi + 1))/(3*gamma + nu_kappa)  # a6
     L11 = gamma0 + nu1
-    _c2_57 = tau0**2
-    L12 = _c2_57*nu2
-    _c2_58 = 2*_c2_56
-    _c2_59 = M0**(-2.0)
-    _c2_60 = _c2_20*_c2_24*_c2_59
-    L21 = _c2_0*_c2_58*_c2_60*gamma0*(_c2_41 - 1) + nu5/_c2_57  # b15
+    _c2_59 = tau0**2
+    L12 = _c2_59*nu2
+    _c2_60 = 2*_c2_58
+    _c2_61 = M0**(-2.0)
+    _c2_62 = _c2_22*_c2_26*_c2_61
+    L21 = _c2_0*_c2_60*_c2_62*gamma0*(_c2_43 - 1) + nu5/_c2_59  # b15
     L22 = 3*gamma0 + nu4
-    shift_T = _c2_58*gamma + (1/2)*zeta
-    _c2_61 = M0*_c2_10
-    _c2_62 = _c2_11**3*chi0*phi
-    _c2_63 = beta**(-1.0)
-    _c2_64 = Delta_theta0*_c2_1*theta - M + 1
-    X1 = 4*_c2_61*_c2_62 - mu*pstar + _c2_63*_c2_64/M  # b16
-    X2 = (12/5)*M**3*_c2_10**2*_c2_19*_c2_24*_c2_62*(2*M + 2*_c2_1 + 2*_c2_2 + 2*_c2_3 - 3) + _c2_1*_c2_59*_c2_64  # b17
+    shift_T = _c2_60*gamma + (1/2)*zeta
+    _c2_63 = M0*_c2_12
+    _c2_64 = _c2_13**3*chi0*phi
+    _c2_65 = beta**(-1.0)
+    _c2_66 = Delta_theta0*_c2_3*theta - M + 1
+    X1 = 4*_c2_63*_c2_64 - mu*pstar + _c2_65*_c2_66/M  # b16
+    X2 = (12/5)*M**3*_c2_12**2*_c2_21*_c2_26*_c2_64*(2*M + 2*_c2_3 + 2*_c2_4 + 2*_c2_5 - 3) + _c2_3*_c2_61*_c2_66  # b17
     DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c2_65 = L12*L21
-    _c2_66 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_65 + shift_T**2)**(-1.0)
-    _c2_67 = _c2_57*nu3
-    _c2_68 = _c2_67*a_star
-    DT_2 = _c2_66*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_68 - X1*shift_T + _c2_57*a_star*nu3*shift_T)  # b18
-    _c2_69 = a_star*nu6
-    a0_2 = _c2_66*(L11*X2 - L11*_c2_69 - L21*X1 + L21*_c2_68 - X2*shift_T + _c2_69*shift_T)  # b22.3
-    _c2_70 = L11**(-1.0)
-    D0_1 = _c2_70*tau0  # 4.12
-    _c2_71 = (L11*L22 - _c2_65)**(-1.0)
-    D0_2 = L22*_c2_71*tau0  # b20
-    DU_1 = _c2_70*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_71*(-L22*gamma + L22*gamma0)  # b25
-    _c2_72 = (1/2)*_c2_61*_c2_63*_c2_7*phi_dmu0 - dpstar*mu + phi_Delta_phi0
-    Y1_1 = DT_1*Phi_n + _c2_72  # b21
-    Y1_2 = DT_2*Phi_n + _c2_72  # b22.1
-    Y2_2 = Phi_n*a0_2 + (3/10)*_c2_10*_c2_30*_c2_39*_c2_6*phi_dmu0 + _c2_60*phi_Delta_phi0  # b22.2
-    D_1 = Y1_1*_c2_70  # 4.13
-    D_2 = _c2_71*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_67*c_star)  # b22
+    _c2_67 = L12*L21
+    _c2_68 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_67 + shift_T**2)**(-1.0)
+    _c2_69 = _c2_59*nu3
+    _c2_70 = _c2_69*a_star
+    DT_2 = _c2_68*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_70 - X1*shift_T + _c2_59*a_star*nu3*shift_T)  # b18
+    _c2_71 = a_star*nu6
+    a0_2 = _c2_68*(L11*X2 - L11*_c2_71 - L21*X1 + L21*_c2_70 - X2*shift_T + _c2_71*shift_T)  # b22.3
+    _c2_72 = L11**(-1.0)
+    D0_1 = _c2_72*tau0  # 4.12
+    _c2_73 = (L11*L22 - _c2_67)**(-1.0)
+    D0_2 = L22*_c2_73*tau0  # b20
+    DU_1 = _c2_72*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_73*(-L22*gamma + L22*gamma0)  # b25
+    _c2_74 = (1/2)*_c2_63*_c2_65*_c2_9*phi_dmu0 - dpstar*mu + phi_Delta_phi0
+    Y1_1 = DT_1*Phi_n + _c2_74  # b21
+    Y1_2 = DT_2*Phi_n + _c2_74  # b22.1
+    Y2_2 = Phi_n*a0_2 + (3/10)*_c2_12*_c2_32*_c2_41*_c2_8*phi_dmu0 + _c2_62*phi_Delta_phi0  # b22.2
+    D_1 = Y1_1*_c2_72  # 4.13
+    D_2 = _c2_73*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_69*c_star)  # b22
+    _c2_75 = D0_1 + D_1
+    _c2_76 = dpstar**(-1.0)
+    _c2_77 = _c2_76/D0_1
+    Lambda_1 = _c2_77*(DT_1*dpstar - _c2_75*pstar)  # 8.3
+    Lambda_g_1 = -_c2_75*_c2_77  # 8.3
+    _c2_78 = D0_2 + D_2
+    _c2_79 = _c2_76/D0_2
+    Lambda_2 = _c2_79*(DT_2*dpstar - _c2_78*pstar)  # 8.3
+    Lambda_g_2 = -_c2_78*_c2_79  # 8.3
     _out = {
         'theta': theta,
         'tau0': tau0,
@@ -339,6 +358,11 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
         'DT_2': DT_2,
         'DU_1': DU_1,
         'DU_2': DU_2,
+        'relax_ratio': relax_ratio,
+        'Lambda_1': Lambda_1,
+        'Lambda_g_1': Lambda_g_1,
+        'Lambda_2': Lambda_2,
+        'Lambda_g_2': Lambda_g_2,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -441,3 +465,28 @@ def DU_1(mu, omega, alpha, alpha0, phi, tex):
 def DU_2(mu, omega, alpha, alpha0, phi, tex):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, alpha, alpha0, phi, tex)['DU_2']
+
+
+def relax_ratio(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['relax_ratio']
+
+
+def Lambda_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Lambda_g_1']
+
+
+def Lambda_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Lambda_2']
+
+
+def Lambda_g_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Lambda_g_2']

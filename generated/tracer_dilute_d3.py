@@ -41,13 +41,18 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``relax_ratio``
+* ``Lambda_1``
+* ``Lambda_g_1``
+* ``Lambda_2``
+* ``Lambda_g_2``
 """
 
 import numpy
 
 SCENE = 'tracer_dilute_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2')
-OPERATION_COUNT = 708  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 738  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -158,96 +163,109 @@ def evaluate(mu, omega, alpha, alpha0, lam):
     tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
     _c2_0 = tau0**(-1.0)
     beta = _c2_0*mu  # 2.28
-    gamma0 = lambda0/numpy.sqrt(theta)
-    _c2_1 = M*beta
-    _c2_2 = M*alpha0
-    _c2_3 = _c2_2*beta
-    _c2_4 = M + _c2_2
-    _c2_5 = _c2_1 + _c2_3 + _c2_4
-    _c2_6 = _c2_5 - 2
-    _c2_7 = beta + 1
-    _c2_8 = numpy.sqrt(_c2_7)
-    _c2_9 = numpy.sqrt(numpy.pi)
-    _c2_10 = ((1/2)*omega + 1/2)**2
-    _c2_11 = alpha0 + 1
-    _c2_12 = _c2_10*_c2_11*_c2_9
-    _c2_13 = M*_c2_12/numpy.sqrt(beta)
-    _c2_14 = (4/3)*_c2_13*_c2_8
-    zeta0 = -_c2_14*_c2_6  # 2.25
-    _c2_15 = _c2_8**(-1.0)
-    _c2_16 = (2/3)*_c2_15
-    _c2_17 = _c2_13*_c2_16
-    beta_dzeta0 = beta*((2/3)*M*_c2_10*_c2_11*_c2_6*_c2_8*_c2_9/beta**(3/2) - _c2_14*_c2_4 - _c2_17*_c2_6)
-    nu1 = _c2_14  # b3
-    nu2 = _c2_17  # b4
-    _c2_18 = M**2
-    _c2_19 = _c2_12*_c2_18*beta**(5/2)/M0
-    nu3 = -_c2_16*_c2_19  # b5
-    _c2_20 = _c2_7**(-3/2)
-    _c2_21 = 12*_c2_18
-    _c2_22 = beta**2
-    _c2_23 = M*_c2_22
-    _c2_24 = 24*_c2_18
-    _c2_25 = _c2_24*alpha0
-    _c2_26 = _c2_24*beta
-    _c2_27 = _c2_2*_c2_22
-    _c2_28 = _c2_18*alpha0*beta
-    _c2_29 = alpha0**2
-    _c2_30 = _c2_21*_c2_29
-    nu4 = (2/15)*_c2_13*_c2_20*(-42*M - 75*_c2_1 - 42*_c2_2 + _c2_21*_c2_22 + _c2_21 + _c2_22*_c2_25 + _c2_22*_c2_30 + 30*_c2_22 - 33*_c2_23 + _c2_25 + _c2_26*_c2_29 + _c2_26 - 33*_c2_27 + 48*_c2_28 - 75*_c2_3 + _c2_30 + 82*beta + 49)  # b11
-    _c2_31 = 4*_c2_18
-    _c2_32 = 8*_c2_18
-    _c2_33 = _c2_32*alpha0
-    _c2_34 = _c2_32*beta
-    _c2_35 = _c2_29*_c2_31
-    nu5 = (4/15)*_c2_13*_c2_15*(-14*M - 19*_c2_1 - 14*_c2_2 + _c2_22*_c2_31 + _c2_22*_c2_33 + _c2_22*_c2_35 - 5*_c2_23 - 5*_c2_27 + 16*_c2_28 + _c2_29*_c2_34 - 19*_c2_3 + _c2_31 + _c2_33 + _c2_34 + _c2_35 + 10*beta + 13)  # b12
-    nu6 = -2/5*_c2_19*_c2_20*(_c2_5 - 1)*(4*M + 4*_c2_1 + 4*_c2_2 + 4*_c2_3 + 1)  # b13
-    _c2_36 = theta**3
-    _c2_37 = tau0*theta
-    _c2_38 = theta**5
-    _c2_39 = theta**(11/2)
-    _c2_40 = theta**4
-    _c2_41 = 2*lambda0
-    Delta_theta0 = -_c2_36*(-_c2_37*lam + 3*lam*tau0 + lambda0*tau0*theta - 3*lambda0)/(-_c2_38*_c2_41 - _c2_38*lam + _c2_39*beta_dzeta0 - _c2_39*zeta0 + 3*_c2_40*lam)  # d4
-    _c2_42 = theta**(7/2)
-    _c2_43 = theta**2
-    _c2_44 = 2*lam
-    phi_Delta_phi0 = -(2*Delta_theta0*_c2_36*lam - Delta_theta0*_c2_40*_c2_44 - _c2_36*_c2_44*tau0 + 2*_c2_36*lambda0*tau0 - _c2_41*_c2_43 + 2*_c2_43*lam*tau0)/(-_c2_36*_c2_41 + _c2_42*beta_dzeta0 - _c2_42*zeta0)  # d5
-    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_9*(49/16 - 33/16*alpha)*(alpha + 1)  # a7
+    _c2_1 = numpy.sqrt(theta)
+    _c2_2 = _c2_1**(-1.0)
+    gamma0 = _c2_2*lambda0
+    _c2_3 = M*beta
+    _c2_4 = M*alpha0
+    _c2_5 = _c2_4*beta
+    _c2_6 = M + _c2_4
+    _c2_7 = _c2_3 + _c2_5 + _c2_6
+    _c2_8 = _c2_7 - 2
+    _c2_9 = beta + 1
+    _c2_10 = numpy.sqrt(_c2_9)
+    _c2_11 = numpy.sqrt(numpy.pi)
+    _c2_12 = ((1/2)*omega + 1/2)**2
+    _c2_13 = alpha0 + 1
+    _c2_14 = _c2_11*_c2_12*_c2_13
+    _c2_15 = M*_c2_14/numpy.sqrt(beta)
+    _c2_16 = (4/3)*_c2_10*_c2_15
+    zeta0 = -_c2_16*_c2_8  # 2.25
+    _c2_17 = _c2_10**(-1.0)
+    _c2_18 = (2/3)*_c2_17
+    _c2_19 = _c2_15*_c2_18
+    beta_dzeta0 = beta*((2/3)*M*_c2_10*_c2_11*_c2_12*_c2_13*_c2_8/beta**(3/2) - _c2_16*_c2_6 - _c2_19*_c2_8)
+    nu1 = _c2_16  # b3
+    nu2 = _c2_19  # b4
+    _c2_20 = M**2
+    _c2_21 = _c2_14*_c2_20*beta**(5/2)/M0
+    nu3 = -_c2_18*_c2_21  # b5
+    _c2_22 = _c2_9**(-3/2)
+    _c2_23 = 12*_c2_20
+    _c2_24 = beta**2
+    _c2_25 = M*_c2_24
+    _c2_26 = 24*_c2_20
+    _c2_27 = _c2_26*alpha0
+    _c2_28 = _c2_26*beta
+    _c2_29 = _c2_24*_c2_4
+    _c2_30 = _c2_20*alpha0*beta
+    _c2_31 = alpha0**2
+    _c2_32 = _c2_23*_c2_31
+    nu4 = (2/15)*_c2_15*_c2_22*(-42*M + _c2_23*_c2_24 + _c2_23 + _c2_24*_c2_27 + _c2_24*_c2_32 + 30*_c2_24 - 33*_c2_25 + _c2_27 + _c2_28*_c2_31 + _c2_28 - 33*_c2_29 - 75*_c2_3 + 48*_c2_30 + _c2_32 - 42*_c2_4 - 75*_c2_5 + 82*beta + 49)  # b11
+    _c2_33 = 4*_c2_20
+    _c2_34 = 8*_c2_20
+    _c2_35 = _c2_34*alpha0
+    _c2_36 = _c2_34*beta
+    _c2_37 = _c2_31*_c2_33
+    nu5 = (4/15)*_c2_15*_c2_17*(-14*M + _c2_24*_c2_33 + _c2_24*_c2_35 + _c2_24*_c2_37 - 5*_c2_25 - 5*_c2_29 - 19*_c2_3 + 16*_c2_30 + _c2_31*_c2_36 + _c2_33 + _c2_35 + _c2_36 + _c2_37 - 14*_c2_4 - 19*_c2_5 + 10*beta + 13)  # b12
+    nu6 = -2/5*_c2_21*_c2_22*(_c2_7 - 1)*(4*M + 4*_c2_3 + 4*_c2_4 + 4*_c2_5 + 1)  # b13
+    _c2_38 = theta**3
+    _c2_39 = tau0*theta
+    _c2_40 = theta**5
+    _c2_41 = theta**(11/2)
+    _c2_42 = theta**4
+    _c2_43 = 2*lambda0
+    Delta_theta0 = -_c2_38*(-_c2_39*lam + 3*lam*tau0 + lambda0*tau0*theta - 3*lambda0)/(-_c2_40*_c2_43 - _c2_40*lam + _c2_41*beta_dzeta0 - _c2_41*zeta0 + 3*_c2_42*lam)  # d4
+    relax_A = lam*(theta - 3)/theta**(3/2)
+    relax_C = _c2_2*(_c2_1*beta_dzeta0 - _c2_1*zeta0 - _c2_43)
+    relax_ratio = relax_C/relax_A
+    _c2_44 = theta**(7/2)
+    _c2_45 = theta**2
+    _c2_46 = 2*lam
+    phi_Delta_phi0 = -(2*Delta_theta0*_c2_38*lam - Delta_theta0*_c2_42*_c2_46 - _c2_38*_c2_46*tau0 + 2*_c2_38*lambda0*tau0 - _c2_43*_c2_45 + 2*_c2_45*lam*tau0)/(-_c2_38*_c2_43 + _c2_44*beta_dzeta0 - _c2_44*zeta0)  # d5
+    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_11*(49/16 - 33/16*alpha)*(alpha + 1)  # a7
     a_star = (gamma + nu_kappa - 3/2*zeta)**(-1.0)  # a5
     c_star = a_star*zeta/(3*gamma + nu_kappa)  # a6
     L11 = gamma0 + nu1
-    _c2_45 = tau0**2
-    L12 = _c2_45*nu2
-    _c2_46 = 2/theta
-    _c2_47 = M0**(-2.0)
-    _c2_48 = _c2_18*_c2_22*_c2_47
-    L21 = _c2_0*_c2_46*_c2_48*gamma0*(_c2_37 - 1) + nu5/_c2_45  # b15
+    _c2_47 = tau0**2
+    L12 = _c2_47*nu2
+    _c2_48 = 2/theta
+    _c2_49 = M0**(-2.0)
+    _c2_50 = _c2_20*_c2_24*_c2_49
+    L21 = _c2_0*_c2_48*_c2_50*gamma0*(_c2_39 - 1) + nu5/_c2_47  # b15
     L22 = 3*gamma0 + nu4
-    shift_T = _c2_46*gamma + (1/2)*zeta
-    _c2_49 = Delta_theta0*_c2_1*theta - M + 1
-    X1 = -mu + _c2_49/(M*beta)  # b16
-    X2 = _c2_1*_c2_47*_c2_49  # b17
+    shift_T = _c2_48*gamma + (1/2)*zeta
+    _c2_51 = Delta_theta0*_c2_3*theta - M + 1
+    X1 = -mu + _c2_51/(M*beta)  # b16
+    X2 = _c2_3*_c2_49*_c2_51  # b17
     DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c2_50 = L12*L21
-    _c2_51 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_50 + shift_T**2)**(-1.0)
-    _c2_52 = _c2_45*nu3
-    _c2_53 = _c2_52*a_star
-    DT_2 = _c2_51*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_53 - X1*shift_T + _c2_45*a_star*nu3*shift_T)  # b18
-    _c2_54 = a_star*nu6
-    a0_2 = _c2_51*(L11*X2 - L11*_c2_54 - L21*X1 + L21*_c2_53 - X2*shift_T + _c2_54*shift_T)  # b22.3
-    _c2_55 = L11**(-1.0)
-    D0_1 = _c2_55*tau0  # 4.12
-    _c2_56 = (L11*L22 - _c2_50)**(-1.0)
-    D0_2 = L22*_c2_56*tau0  # b20
-    DU_1 = _c2_55*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_56*(-L22*gamma + L22*gamma0)  # b25
-    _c2_57 = -mu + phi_Delta_phi0
-    Y1_1 = DT_1*zeta + _c2_57  # b21
-    Y1_2 = DT_2*zeta + _c2_57  # b22.1
-    Y2_2 = _c2_48*phi_Delta_phi0 + a0_2*zeta  # b22.2
-    D_1 = Y1_1*_c2_55  # 4.13
-    D_2 = _c2_56*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_52*c_star)  # b22
+    _c2_52 = L12*L21
+    _c2_53 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_52 + shift_T**2)**(-1.0)
+    _c2_54 = _c2_47*nu3
+    _c2_55 = _c2_54*a_star
+    DT_2 = _c2_53*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_55 - X1*shift_T + _c2_47*a_star*nu3*shift_T)  # b18
+    _c2_56 = a_star*nu6
+    a0_2 = _c2_53*(L11*X2 - L11*_c2_56 - L21*X1 + L21*_c2_55 - X2*shift_T + _c2_56*shift_T)  # b22.3
+    _c2_57 = L11**(-1.0)
+    D0_1 = _c2_57*tau0  # 4.12
+    _c2_58 = (L11*L22 - _c2_52)**(-1.0)
+    D0_2 = L22*_c2_58*tau0  # b20
+    DU_1 = _c2_57*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_58*(-L22*gamma + L22*gamma0)  # b25
+    _c2_59 = -mu + phi_Delta_phi0
+    Y1_1 = DT_1*zeta + _c2_59  # b21
+    Y1_2 = DT_2*zeta + _c2_59  # b22.1
+    Y2_2 = _c2_50*phi_Delta_phi0 + a0_2*zeta  # b22.2
+    D_1 = Y1_1*_c2_57  # 4.13
+    D_2 = _c2_58*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_54*c_star)  # b22
+    _c2_60 = D0_1**(-1.0)
+    _c2_61 = D0_1 + D_1
+    Lambda_1 = _c2_60*(DT_1 - _c2_61)  # 8.3
+    Lambda_g_1 = -_c2_60*_c2_61  # 8.3
+    _c2_62 = D0_2**(-1.0)
+    _c2_63 = D0_2 + D_2
+    Lambda_2 = _c2_62*(DT_2 - _c2_63)  # 8.3
+    Lambda_g_2 = -_c2_62*_c2_63  # 8.3
     _out = {
         'theta': theta,
         'tau0': tau0,
@@ -269,6 +287,11 @@ def evaluate(mu, omega, alpha, alpha0, lam):
         'DT_2': DT_2,
         'DU_1': DU_1,
         'DU_2': DU_2,
+        'relax_ratio': relax_ratio,
+        'Lambda_1': Lambda_1,
+        'Lambda_g_1': Lambda_g_1,
+        'Lambda_2': Lambda_2,
+        'Lambda_g_2': Lambda_g_2,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -371,3 +394,28 @@ def DU_1(mu, omega, alpha, alpha0, lam):
 def DU_2(mu, omega, alpha, alpha0, lam):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, alpha, alpha0, lam)['DU_2']
+
+
+def relax_ratio(mu, omega, alpha, alpha0, lam):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['relax_ratio']
+
+
+def Lambda_1(mu, omega, alpha, alpha0, lam):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega, alpha, alpha0, lam):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['Lambda_g_1']
+
+
+def Lambda_2(mu, omega, alpha, alpha0, lam):
+    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['Lambda_2']
+
+
+def Lambda_g_2(mu, omega, alpha, alpha0, lam):
+    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['Lambda_g_2']

@@ -11,6 +11,7 @@ import numpy as np
 from .generated import tracer_d3 as _general
 from .generated import tracer_d2 as _disks
 from .generated import tracer_dilute_d3 as _dilute
+from .resonance import mask_affected, validity
 
 __version__ = "0.1.0"
 OUTPUT_KEYS = _general.OUTPUT_KEYS
@@ -23,6 +24,10 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
     ``alpha``, ``alpha0`` coefficients of restitution in (0, 1], ``phi`` volume fraction in
     (0, 0.6), ``tex`` = T_ex* > 0.  Returns a dict of float64 arrays with the keys
     ``OUTPUT_KEYS``; raises ValueError naming the parameter for invalid input.
+
+    ``relax_ratio`` flags the Delta_theta0 resonance: D^T*, D* and Lambda have a pole where it
+    is 1; :func:`validity` gives the masks, :func:`mask_affected` NaNs them out
+    (docs/resonance.md).  ``Lambda_k + g* Lambda_g_k`` is the segregation factor 8.3.
 
     ``order`` = N > 2 adds ``D0_3 .. D0_N`` and ``DU_3 .. DU_N``, the higher Sonine
     approximations of :mod:`sonine_gen.higher_order` (quadrature of the matrix elements,
@@ -69,4 +74,4 @@ def evaluate_disks(mu, omega, alpha, alpha0, phi, lam, lam0):
     return _disks.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, lam=lam, lam0=lam0)
 
 
-__all__ = ["evaluate", "evaluate_dilute", "evaluate_disks", "OUTPUT_KEYS", "__version__"]
+__all__ = ["evaluate", "evaluate_dilute", "evaluate_disks", "validity", "mask_affected", "OUTPUT_KEYS", "__version__"]

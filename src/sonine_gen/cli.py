@@ -30,6 +30,11 @@ DESCRIPTIONS = {
     "DT_2": "D^T* thermal diffusion, 2nd Sonine",
     "DU_1": "D_U* velocity diffusion, 1st Sonine",
     "DU_2": "D_U* velocity diffusion, 2nd Sonine",
+    "relax_ratio": "C/A, relaxation rates tau0/theta (pole of D^T*, D*, Lambda at 1)",
+    "Lambda_1": "Lambda segregation factor (8.3) at g* = 0, 1st Sonine",
+    "Lambda_2": "Lambda segregation factor (8.3) at g* = 0, 2nd Sonine",
+    "Lambda_g_1": "dLambda/dg* (8.3), 1st Sonine",
+    "Lambda_g_2": "dLambda/dg* (8.3), 2nd Sonine",
 }
 
 
@@ -64,6 +69,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"sonine-gen: error: {exc}", file=sys.stderr)
         return 2
     values = {k: float(v) for k, v in out.items()}
+    if "relax_ratio" in out:
+        from .resonance import warnings
+
+        for msg in warnings(out):
+            print(f"sonine-gen: warning: {msg}", file=sys.stderr)
     if args.json:
         print(json.dumps(values))
         return 0

@@ -99,6 +99,9 @@ def restrict(scene: Scene, name: str, doc: str, fixed: dict, roots: dict | None 
         if e.is_number or isinstance(e, sp.Symbol):  # constants and plain aliases
             sub[s.name] = e
             continue
+        if e.has(sp.zoo, sp.nan):  # undefined here; outputs that use it are left out below
+            sub[s.name] = sp.nan
+            continue
         twin = twins.find(e)
         if twin is not None:  # the limit made two quantities equal (chi0 = chi at omega = 1)
             sub[s.name] = twin
@@ -107,6 +110,10 @@ def restrict(scene: Scene, name: str, doc: str, fixed: dict, roots: dict | None 
         steps.append(Def(s.name, e, s.doc, s.label, s.latex))
     inputs = [p for p in scene.inputs if p.symbol not in fixed]
     outputs = {k: sp.sympify(v).xreplace(sub) for k, v in scene.outputs.items()}
+    undefined = sorted(k for k, v in outputs.items() if sp.sympify(v).has(sp.zoo, sp.nan, sp.oo, -sp.oo))
+    if undefined:  # e.g. relax_ratio = C/A without a bath: theta does not relax at all (A = 0)
+        outputs = {k: v for k, v in outputs.items() if k not in undefined}
+        doc += f"\nUndefined in this limit (left out): {', '.join(undefined)}."
     out = Scene(name, doc, inputs, steps, outputs)
     return out.pruned()
 

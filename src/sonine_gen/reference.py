@@ -255,6 +255,12 @@ def _coefficients(st: _State, th, t0) -> dict:
         out[f"DU_{n}"] = solve(L, [gamma0 - gamma, 0], n)[0]
         a0 = DT[1] if n == 2 else 0
         out[f"D_{n}"] = solve(L, [Y1(DT[0]) - t0**2 * nu["nu3"] * cc, Y2(a0) - nu["nu6"] * cc], n)[0]
+    for n in (1, 2):  # 8.3: Lambda = Lambda_n + g* Lambda_g_n
+        s0 = out[f"D0_{n}"] + out[f"D_{n}"]
+        out[f"Lambda_{n}"] = (dps_ * out[f"DT_{n}"] - s0 * ps) / (dps_ * out[f"D0_{n}"])
+        out[f"Lambda_g_{n}"] = -s0 / (dps_ * out[f"D0_{n}"])
+    # relaxation rates of theta and tau0 from the numerical derivatives above
+    out.update(relax_ratio=O0_t0 / (th * O_th), relax_A=th * O_th, relax_C=O0_t0)
     out.update(Delta_theta0=Dth, phi_Delta_phi0=phiDph, a_star=a_st, c_star=c_st, X1=X1, X2=X2,
                beta_dzeta0=beta * mp.diff(lambda b_: zeta0_star(b_, mu, omega, alpha0, c0), beta))
     return out

@@ -29,6 +29,18 @@ def delta_theta(Omega: sp.Expr, Omega0: sp.Expr, theta: sp.Symbol, tau0: sp.Symb
     return sol
 
 
+def relaxation_rates(Omega: sp.Expr, Omega0: sp.Expr, theta: sp.Symbol, tau0: sp.Symbol):
+    """(A, C): the linear relaxation rates of theta and tau0 at the steady state,
+    A = theta dOmega/dtheta and C = dOmega0/dtau0 (time in units of the collision time).
+
+    Linearising d theta/ds = theta Omega, d tau0/ds = Omega0 - tau0 Omega about the steady
+    state gives the matrix [[A, 0], [B, C]] with B = dOmega0/dtheta - tau0 dOmega/dtheta; its
+    eigenvalues are A and C, and the eigenvector of A has slope B/(A - C) = Delta_theta0 (the
+    normal solution).  At C = A it is defective and Delta_theta0 has a pole.
+    """
+    return theta * sp.diff(Omega, theta), sp.diff(Omega0, tau0)
+
+
 def delta_phi(
     Omega: sp.Expr,
     Omega0: sp.Expr,
