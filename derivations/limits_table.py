@@ -78,6 +78,62 @@ STATEMENTS = [
 ]
 
 
+#: segregation criteria of Sec. VIII A: (label, the output whose zero they state, sampler of
+#: the other parameters).  8.5: Lambda = 0 at g* = 0; 8.6: the same, elastic; 8.7: |g*| -> oo,
+#: where Lambda = 0 means D0* + D* = 0, i.e. Lambda_g = 0.
+CRITERIA = [("8.5", "Lambda_1", general_dilute), ("8.6", "Lambda_1", elastic_dilute),
+            ("8.7", "Lambda_g_1", general_dilute)]
+N_ROOTS = 3
+
+
+def check_criterion(label, key, sampler, n_roots: int = N_ROOTS):
+    """Worst relative residual |a - b|/(|a| + |b|) of the paper's criterion ``a = b`` at
+    ``n_roots`` zeros of the scene's ``key`` along mu (dilute scene).  Zeros are bracketed on
+    a grid with the generated module, skipping sign changes across the Delta_theta0 pole
+    (``resonance.sign_changes``), then polished at 40 digits with the scene's own steps."""
+    import numpy as np
+
+    import sonine_gen
+    from sonine_gen.resonance import sign_changes
+
+    scene = model.dilute_scene()
+    lhs, rhs = paper.parse(label)
+    syms = sorted((lhs - rhs).free_symbols, key=str)
+    fa = sp.lambdify(syms, lhs, modules="mpmath")
+    fb = sp.lambdify(syms, rhs, modules="mpmath")
+    rng = random.Random(zlib.crc32(label.encode()))
+    worst, found, tries = mp.mpf(0), 0, 0
+    grid = np.geomspace(0.05, 20, 200)
+    while found < n_roots and tries < 200:
+        tries += 1
+        p = {k: v for k, v in sampler(rng).items() if k != "mu"}
+        out = sonine_gen.evaluate_dilute(mu=grid, **{k: float(v) for k, v in p.items()})
+        zeros = [(lo, hi) for kind, lo, hi in sign_changes(grid, out[key], out["relax_ratio"]) if kind == "zero"]
+        # other poles (the D^T* determinant nu1* + gamma0* - 2 gamma*/theta - zeta*/2 = 0): at a
+        # zero |f| at the bracket's midpoint is below its ends, at a pole above
+        mids = sonine_gen.evaluate_dilute(mu=np.array([0.5 * (a + b) for a, b in zeros] or [1.0]),
+                                          **{k: float(v) for k, v in p.items()})[key]
+        ends = lambda a, b: max(abs(out[key][grid == a][0]), abs(out[key][grid == b][0]))  # noqa: E731
+        zeros = [(a, b) for (a, b), fm in zip(zeros, mids) if abs(fm) < ends(a, b)]
+        if not zeros:
+            continue
+        lo, hi = zeros[0]
+        base = {k: mp.mpf(sp.Rational(v).p) / sp.Rational(v).q for k, v in p.items()}
+
+        def env(m):
+            e = evaluate_scene(scene, base | {"mu": m}, intermediates=True)
+            return {(k.name if isinstance(k, sp.Symbol) else k): v for k, v in e.items()}
+
+        with mp.workdps(40):
+            root = mp.findroot(lambda m: env(m)[key], (mp.mpf(lo), mp.mpf(hi)), solver="illinois", verify=False)
+            v = env(root) | {"mu": root}
+            args = [v[paper.NAMES.get(s.name, s.name)] for s in syms]
+            a, b = fa(*args), fb(*args)
+            worst = max(worst, abs(a - b) / (abs(a) + abs(b)))
+        found += 1
+    return worst, found
+
+
 # ------------------------------------------------------------------ symbolic comparison
 def paper_values(scene) -> dict[str, sp.Expr]:
     """The paper's symbols (names of ``paper.NAMES``) as expressions of the scene's inputs
@@ -226,6 +282,14 @@ def main() -> int:
         extra = f" (corrected: {mp.nstr(corr, 2)})" if corr is not None else ""
         print(f"{label:<14} {sampler.__name__ + ' -> ' + key:<34} {method:<30} {status:<11} "
               f"{mp.nstr(err, 2)}{extra}")
+    for label, key, sampler in CRITERIA:
+        err, found = check_criterion(label, key, sampler)
+        ok = found == N_ROOTS and err <= TOL
+        # not counted yet: the printed 8.5-8.7 disagree with Lambda = 0 of the model; the
+        # suspected cause (8.5-8.7 derived from the printed 4.14.2, erratum E8) is unconfirmed
+        status = "PASS" if ok else "OPEN"
+        print(f"{label:<14} {sampler.__name__ + ': ' + key + ' = 0':<34} {f'at {found} zeros in mu, 40 digits':<30} "
+              f"{status:<11} {mp.nstr(err, 2)}")
     for sid, start, end, scene_name in STATEMENTS:
         for tex, err in check_statement(start, end, scene_name):
             ok = err <= TOL

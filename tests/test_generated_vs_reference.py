@@ -92,4 +92,5 @@ def test_dilute_scene_against_reference():
 def test_public_evaluate_runs_the_generated_module(box_points):
     sub = {k: v[:50] for k, v in box_points.items()}
     a, b = sonine_gen.evaluate(**sub), tracer_d3.evaluate(**sub)
-    assert set(a) == set(KEYS) and all(np.array_equal(a[k], b[k]) for k in KEYS)
+    extra = {"relax_ratio", "Lambda_1", "Lambda_2", "Lambda_g_1", "Lambda_g_2"}  # checked in test_resonance
+    assert set(a) == set(KEYS) | extra and all(np.array_equal(a[k], b[k]) for k in a)
