@@ -79,14 +79,25 @@ STATEMENTS = [
 
 
 #: segregation criteria of Sec. VIII A: (label, the output whose zero they state, sampler of
-#: the other parameters).  8.5: Lambda = 0 at g* = 0; 8.6: the same, elastic; 8.7: |g*| -> oo,
-#: where Lambda = 0 means D0* + D* = 0, i.e. Lambda_g = 0.
-CRITERIA = [("8.5", "Lambda_1", general_dilute), ("8.6", "Lambda_1", elastic_dilute),
-            ("8.7", "Lambda_g_1", general_dilute)]
+#: the other parameters, erratum).  8.5: Lambda = 0 at g* = 0; 8.6: the same, elastic; 8.7:
+#: |g*| -> oo, where Lambda = 0 means D0* + D* = 0, i.e. Lambda_g = 0.  E9 (docs/errata.md):
+#: all three follow from the printed 4.14.2 (E8 drops phi Delta_phi0); 8.6 also drops the
+#: (1 - mu) of 8.5's right-hand side, 8.7 the sign of zeta* D^T* (D0* + D* = 0 gives
+#: tau0 - mu = -zeta* D^T*[1]).
+CRITERIA = [
+    ("8.5", "Lambda_1", general_dilute,
+     ("E9", (r"\left(\tau_0-\mu\right)\left(\nu_1^*-2", r"\left(\tau_0+\phi\Delta_{\phi,0}-\mu\right)\left(\nu_1^*-2"))),
+    ("8.6", "Lambda_1", elastic_dilute,
+     ("E9", (r"\left(1-\mu\right)\left(\nu_1^*-2\gamma^*+\gamma_0^*\right)" + "\n" + r"=\left(\nu_1^*+\gamma_0^*\right)\Delta_{\theta,0}",
+             r"\left(1+\phi\Delta_{\phi,0}-\mu\right)\left(\nu_1^*-2\gamma^*+\gamma_0^*\right)"
+             r"=\left(\nu_1^*+\gamma_0^*\right)\left(1-\mu+\Delta_{\theta,0}\right)"))),
+    ("8.7", "Lambda_g_1", general_dilute,
+     ("E9", (r"\tau_0-\mu=\frac{", r"\tau_0+\phi\Delta_{\phi,0}-\mu=-\frac{"))),
+]
 N_ROOTS = 3
 
 
-def check_criterion(label, key, sampler, n_roots: int = N_ROOTS):
+def check_criterion(label, key, sampler, n_roots: int = N_ROOTS, patches=(None,)):
     """Worst relative residual |a - b|/(|a| + |b|) of the paper's criterion ``a = b`` at
     ``n_roots`` zeros of the scene's ``key`` along mu (dilute scene).  Zeros are bracketed on
     a grid with the generated module, skipping sign changes across the Delta_theta0 pole
@@ -97,12 +108,14 @@ def check_criterion(label, key, sampler, n_roots: int = N_ROOTS):
     from sonine_gen.resonance import sign_changes
 
     scene = model.dilute_scene()
-    lhs, rhs = paper.parse(label)
-    syms = sorted((lhs - rhs).free_symbols, key=str)
-    fa = sp.lambdify(syms, lhs, modules="mpmath")
-    fb = sp.lambdify(syms, rhs, modules="mpmath")
+    forms = []
+    for patch in patches:  # the printed form, then the corrected one
+        lhs, rhs = paper.parse(label, patch=patch)
+        syms = sorted((lhs - rhs).free_symbols, key=str)
+        forms.append((syms, sp.lambdify(syms, lhs, modules="mpmath"), sp.lambdify(syms, rhs, modules="mpmath")))
+    worst = [mp.mpf(0)] * len(forms)
     rng = random.Random(zlib.crc32(label.encode()))
-    worst, found, tries = mp.mpf(0), 0, 0
+    found, tries = 0, 0
     grid = np.geomspace(0.05, 20, 200)
     while found < n_roots and tries < 200:
         tries += 1
@@ -127,11 +140,25 @@ def check_criterion(label, key, sampler, n_roots: int = N_ROOTS):
         with mp.workdps(40):
             root = mp.findroot(lambda m: env(m)[key], (mp.mpf(lo), mp.mpf(hi)), solver="illinois", verify=False)
             v = env(root) | {"mu": root}
-            args = [v[paper.NAMES.get(s.name, s.name)] for s in syms]
-            a, b = fa(*args), fb(*args)
-            worst = max(worst, abs(a - b) / (abs(a) + abs(b)))
+            if not abs(v[key]) < mp.mpf("1e-25") * (1 + ends(lo, hi)):
+                continue  # polished onto a pole, not a zero
+            for i, (syms, fa, fb) in enumerate(forms):
+                args = [v[paper.NAMES.get(s.name, s.name)] for s in syms]
+                a, b = fa(*args), fb(*args)
+                worst[i] = max(worst[i], abs(a - b) / (abs(a) + abs(b)))
         found += 1
     return worst, found
+
+
+def criterion_status(label, key, sampler, erratum, n_roots: int = N_ROOTS):
+    errs, found = check_criterion(label, key, sampler, n_roots, patches=(None, erratum[1]) if erratum else (None,))
+    if found < n_roots:
+        return "FAIL", errs, found
+    if errs[0] <= TOL:
+        return "PASS", errs, found
+    if erratum and errs[1] <= TOL:
+        return f"ERRATUM {erratum[0]}", errs, found
+    return "FAIL", errs, found
 
 
 # ------------------------------------------------------------------ symbolic comparison
@@ -282,14 +309,12 @@ def main() -> int:
         extra = f" (corrected: {mp.nstr(corr, 2)})" if corr is not None else ""
         print(f"{label:<14} {sampler.__name__ + ' -> ' + key:<34} {method:<30} {status:<11} "
               f"{mp.nstr(err, 2)}{extra}")
-    for label, key, sampler in CRITERIA:
-        err, found = check_criterion(label, key, sampler)
-        ok = found == N_ROOTS and err <= TOL
-        # not counted yet: the printed 8.5-8.7 disagree with Lambda = 0 of the model; the
-        # suspected cause (8.5-8.7 derived from the printed 4.14.2, erratum E8) is unconfirmed
-        status = "PASS" if ok else "OPEN"
-        print(f"{label:<14} {sampler.__name__ + ': ' + key + ' = 0':<34} {f'at {found} zeros in mu, 40 digits':<30} "
-              f"{status:<11} {mp.nstr(err, 2)}")
+    for label, key, sampler, erratum in CRITERIA:
+        status, errs, found = criterion_status(label, key, sampler, erratum)
+        bad += status == "FAIL"
+        extra = f" (corrected: {mp.nstr(errs[1], 2)})" if len(errs) > 1 else ""
+        print(f"{label:<14} {sampler.__name__ + ': ' + key + ' = 0':<34} {f'{found} zeros in mu, 40 digits':<30} "
+              f"{status:<11} {mp.nstr(errs[0], 2)}{extra}")
     for sid, start, end, scene_name in STATEMENTS:
         for tex, err in check_statement(start, end, scene_name):
             ok = err <= TOL

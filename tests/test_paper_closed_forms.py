@@ -29,6 +29,15 @@ def test_closed_form(case, state):
     assert status == EXPECTED.get(label, "PASS"), (label, status, err, corr)
 
 
+@pytest.mark.parametrize("criterion", LT.CRITERIA, ids=lambda c: c[0])
+def test_segregation_criterion(criterion):
+    """8.5-8.7 at a 40-digit zero of Lambda[1] (dLambda/dg* for 8.7): the printed forms fail,
+    the corrected ones (E9) hold."""
+    status, errs, found = LT.criterion_status(*criterion, n_roots=1)
+    assert status == "ERRATUM E9", (status, errs, found)
+    assert errs[0] > 1e-3 and errs[1] < 1e-30
+
+
 @pytest.mark.parametrize("statement", LT.STATEMENTS, ids=lambda c: c[0])
 def test_prose_statements_of_the_equivalent_limit(statement):
     """4.15's sentence and Sec. VIII A: D^T* = D_U* = 0, D0* = -D* = 1/(nu1* + gamma*), tau0 = 1,
