@@ -24,6 +24,8 @@ from __future__ import annotations
 
 from types import SimpleNamespace
 
+from functools import lru_cache
+
 import sympy as sp
 
 import collision
@@ -443,6 +445,7 @@ R0/R -> 1), chi = chi0 = 1, p* = 1.  Terms proportional to phi vanish except
 phi*Delta_phi0, which stays finite because phi dln(lambda)/dphi -> -1."""
 
 
+@lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def general_scene() -> Scene:
     ns = build(general_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
@@ -466,12 +469,14 @@ def disk_scene() -> Scene:
     return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, outputs)
 
 
+@lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_scene() -> Scene:
     ns = build(dilute_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "lam")]
     return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs)
 
 
+@lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_elastic_scene() -> Scene:
     """Dilute, elastic (alpha = alpha0 = 1): theta = tau0 = 1, checked symbolically."""
     from sonine_gen.limits import restrict
@@ -483,6 +488,7 @@ def dilute_elastic_scene() -> Scene:
                     {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, tau0: 1})
 
 
+@lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_equivalent_scene() -> Scene:
     """Dilute, mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha): tau0 = 1."""
     from sonine_gen.limits import restrict
@@ -494,6 +500,7 @@ def dilute_equivalent_scene() -> Scene:
                     {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})
 
 
+@lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def elastic_scene() -> Scene:
     """Elastic suspension at finite density (alpha = alpha0 = 1): theta = tau0 = 1, checked
     symbolically; Delta_theta0 stays finite (the l'Hopital value of d4 at zeta* = zeta0* = 0)."""

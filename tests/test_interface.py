@@ -9,14 +9,14 @@ import pytest
 
 import sonine_gen
 
-from conftest import KEYS
+from conftest import EXTRA_KEYS, KEYS
 
 GOOD = dict(mu=4.0, omega=2.0, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1)
 
 
 def test_keys_and_dtype():
     out = sonine_gen.evaluate(**GOOD)
-    assert tuple(out) == KEYS == sonine_gen.OUTPUT_KEYS
+    assert tuple(out) == KEYS + EXTRA_KEYS == sonine_gen.OUTPUT_KEYS
     assert all(v.dtype == np.float64 and v.shape == () for v in out.values())
 
 
@@ -105,14 +105,14 @@ def test_cli_table_and_json():
     res = _cli("eval", "--mu", "4", "--omega", "2", "--alpha", "0.8", "--alpha0", "0.8", "--phi", "0.1", "--tex",
                "0.1", "--json")
     data = json.loads(res.stdout)
-    assert tuple(data) == KEYS
+    assert tuple(data) == KEYS + EXTRA_KEYS
     ref = sonine_gen.evaluate(**GOOD)
-    assert all(data[k] == float(ref[k]) for k in KEYS)
+    assert all(data[k] == float(ref[k]) for k in data)
 
 
 def test_cli_dilute_and_errors():
     res = _cli("eval", "--lam", "2.0", "--json")
-    assert res.returncode == 0 and tuple(json.loads(res.stdout)) == KEYS
+    assert res.returncode == 0 and tuple(json.loads(res.stdout)) == KEYS + EXTRA_KEYS
     res = _cli("eval", "--alpha", "1.5")
     assert res.returncode == 2 and "alpha must lie in (0.0, 1.0]" in res.stderr and not res.stdout
 

@@ -45,7 +45,8 @@ def test_limit_modules_match_their_parent():
     for k in c:  # D^T*, D_U* vanish here: compare on the scale of D0*.  rtol 1e-11 (the
         # parent's accuracy bound): at small lambda the parent's D*[2] has cancellation to ~4e-13,
         # the simplified limit scene does not.
-        atol = 1e-12 if k.startswith(("DT", "DU")) else 1e-13 * np.abs(e["D0_1"]).max()  # exact zeros here
+        # exact zeros here (D^T*, D_U*, Lambda = 0 for equal particles): absolute tolerance
+        atol = 1e-12 if k.startswith(("DT", "DU", "Lambda")) else 1e-13 * np.abs(e["D0_1"]).max()
         assert np.allclose(c[k], e[k], rtol=1e-11, atol=atol), (k, c[k], e[k])
     assert set(EL._PARAMS) == {"mu", "omega", "lam"} and set(EQ._PARAMS) == {"alpha", "lam"}
 
@@ -84,7 +85,7 @@ def test_finite_density_elastic_and_equivalent_modules_match_the_general_scene()
     c = FQ.evaluate(alpha=al, **p)
     e = sonine_gen.evaluate(mu=1.0, omega=1.0, alpha=al, alpha0=al, **p)
     for k in c:
-        atol = 1e-13 * np.abs(e["D0_1"]).max()
+        atol = 1e-12 if k.startswith("Lambda") else 1e-13 * np.abs(e["D0_1"]).max()  # Lambda = 0 exactly here
         assert np.allclose(c[k], e[k], rtol=1e-11, atol=atol), k
     # what the limit made exact: D^T*[1] = D_U* = 0 folded to zero, tau0 = 1, D0*[1] = -D*[1]
     assert np.all(c["DT_1"] == 0) and np.all(c["DU_1"] == 0) and np.all(c["DU_2"] == 0)
