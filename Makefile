@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits tex clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance clean-venv
 
 all: generated
 
@@ -50,6 +50,10 @@ convergence: generated
 # formula sheet: generated/formulas.tex (committed) -> generated/formulas.pdf (not committed)
 tex: generated
 	$(PY) derivations/compile_sheet.py
+
+# where the Delta_theta0 resonance lies in the (sigma0/sigma, m0/m) plane of Figs. 13-17
+resonance: generated
+	$(PY) derivations/resonance_table.py
 
 clean-venv:
 	rm -rf $(VENV)
