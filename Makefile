@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance phase clean-venv
 
 all: generated
 
@@ -54,6 +54,10 @@ tex: generated
 # where the Delta_theta0 resonance lies in the (sigma0/sigma, m0/m) plane of Figs. 13-17
 resonance: generated
 	$(PY) derivations/resonance_table.py
+
+# marginal segregation points and the resonance in the planes of Figs. 13-17 (~20 s)
+phase: generated
+	$(PY) derivations/phase_diagram.py
 
 clean-venv:
 	rm -rf $(VENV)
