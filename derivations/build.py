@@ -46,13 +46,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder (default generated/)")
     out = ap.parse_args(argv).out
     out.mkdir(parents=True, exist_ok=True)
-    changed = [write(out / "__init__.py", INIT)]
+    changed = [write(out / "__init__.py", INIT), write(out / "_runtime.py", codegen.runtime_module(PRODUCER))]
     sh = sheet.Sheet()
     for name, make_scene, title in tqdm(model.SCENES, desc="scenes", unit="scene"):
         scene = make_scene()
         changed.append(write(out / f"{name}.py", codegen.numpy_module(scene, PRODUCER)))
         head = codegen.HEADER.format(producer=PRODUCER, scene=name, sympy_version=sympy.__version__)
-        tex = "".join("%" + line.lstrip("#") + "\n" for line in head.splitlines()) + sh.section(scene, title)
+        tex = sheet.tex_comment(head) + sh.section(scene, title)
         changed.append(write(out / f"{name}.tex", tex))
     head = codegen.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
     changed.append(write(out / "formulas.tex", sheet.document(sh, [j[0] for j in model.SCENES], head)))

@@ -38,6 +38,12 @@ N_POINTS = 20
 TOL = mp.mpf("1e-25")
 
 
+def _mpf(q) -> mp.mpf:
+    """A rational parameter value as an mpmath number at the working precision."""
+    q = sp.Rational(q)
+    return mp.mpf(q.p) / q.q
+
+
 def _q(rng, lo, hi, den=1000):
     return sp.Rational(rng.randint(int(lo * den), int(hi * den)), den)
 
@@ -121,17 +127,14 @@ def check_criterion(label, key, sampler, n_roots: int = N_ROOTS, patches=(None,)
         tries += 1
         p = {k: v for k, v in sampler(rng).items() if k != "mu"}
         out = sonine_gen.evaluate_dilute(mu=grid, **{k: float(v) for k, v in p.items()})
-        zeros = [(lo, hi) for kind, lo, hi in sign_changes(grid, out[key], out["relax_ratio"]) if kind == "zero"]
-        # other poles (the D^T* determinant nu1* + gamma0* - 2 gamma*/theta - zeta*/2 = 0): at a
-        # zero |f| at the bracket's midpoint is below its ends, at a pole above
-        mids = sonine_gen.evaluate_dilute(mu=np.array([0.5 * (a + b) for a, b in zeros] or [1.0]),
-                                          **{k: float(v) for k, v in p.items()})[key]
-        ends = lambda a, b: max(abs(out[key][grid == a][0]), abs(out[key][grid == b][0]))  # noqa: E731
-        zeros = [(a, b) for (a, b), fm in zip(zeros, mids) if abs(fm) < ends(a, b)]
+        pf = {k: float(v) for k, v in p.items()}
+        f = lambda m: float(sonine_gen.evaluate_dilute(mu=m, **pf)[key])  # noqa: E731
+        zeros = [(lo, hi) for kind, lo, hi in sign_changes(grid, out[key], out["relax_ratio"], f) if kind == "zero"]
+        ends = lambda a, b: max(abs(f(a)), abs(f(b)))  # noqa: E731
         if not zeros:
             continue
         lo, hi = zeros[0]
-        base = {k: mp.mpf(sp.Rational(v).p) / sp.Rational(v).q for k, v in p.items()}
+        base = {k: _mpf(v) for k, v in p.items()}
 
         def env(m):
             e = evaluate_scene(scene, base | {"mu": m}, intermediates=True)
@@ -240,13 +243,13 @@ def check_statement(start, end, scene_name, n_points: int = N_POINTS, claims=Non
     with mp.workdps(40):
         for _ in range(n_points):
             p = {"alpha": _q(rng, 0.3, 1), "phi": _q(rng, 0.01, 0.5), "tex": _q(rng, 0.01, 10)}
-            env = evaluate_scene(scene, {k: mp.mpf(v.p) / v.q for k, v in p.items()}, intermediates=True)
+            env = evaluate_scene(scene, {k: _mpf(v) for k, v in p.items()}, intermediates=True)
             env = {(k.name if isinstance(k, sp.Symbol) else k): v for k, v in env.items()}
             vals = {}
             for k, m in paper.NAMES.items():
                 if m in env:
                     vals[k] = env[m]
-            vals |= {k: mp.mpf(sp.Rational(v).p) / sp.Rational(v).q if sp.sympify(v).is_number else env[str(v)]
+            vals |= {k: _mpf(v) if sp.sympify(v).is_number else env[str(v)]
                      for k, v in fixed.items()}
             for i, (tex, parts) in enumerate(claims):
                 for a, b in zip(parts, parts[1:]):
@@ -262,7 +265,7 @@ def _values(scene, sampler, seed):
     out = []
     for _ in range(N_POINTS):
         p = sampler(rng)
-        env = evaluate_scene(scene, {k: mp.mpf(sp.Rational(v).p) / sp.Rational(v).q for k, v in p.items()},
+        env = evaluate_scene(scene, {k: _mpf(v) for k, v in p.items()},
                              intermediates=True)
         out.append({(k.name if isinstance(k, sp.Symbol) else k): v for k, v in env.items()})
     return out

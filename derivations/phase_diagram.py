@@ -18,7 +18,7 @@ import numpy as np
 
 import resonance_table  # noqa: E402  (derivations/, the script's folder)
 import sonine_gen
-from sonine_gen.resonance import sign_changes
+from sonine_gen.resonance import bisect, sign_changes
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "figures"
 CASES = [(1.0, 0.2), (0.8, 0.2), (0.7, 0.2), (1.0, 0.1), (0.8, 0.1), (0.7, 0.1)]
@@ -40,17 +40,11 @@ def classify(omegas, alpha, phi, g, tex=0.1):
         def F(m):
             return float(lam(sonine_gen.evaluate(mu=m, **kw), g))
 
-        for kind, lo, hi in sign_changes(mu, f, out["relax_ratio"]):
-            fm = F(0.5 * (lo + hi))
-            if kind == "pole" or abs(fm) > max(abs(F(lo)), abs(F(hi))):
+        for kind, lo, hi in sign_changes(mu, f, out["relax_ratio"], F):
+            if kind == "pole":
                 poles.append((om, 0.5 * (lo + hi)))
-                continue
-            a, b, fa = lo, hi, F(lo)
-            while b - a > 1e-10 * b:
-                c = 0.5 * (a + b)
-                fc = F(c)
-                a, b, fa = (c, b, fc) if np.sign(fc) == np.sign(fa) else (a, c, fa)
-            zeros.append((om, 0.5 * (a + b)))
+            else:
+                zeros.append((om, bisect(F, lo, hi, tol=1e-10)))
     return zeros, poles
 
 

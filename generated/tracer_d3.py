@@ -53,6 +53,8 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
+from ._runtime import _monotone_newton, _prepare  # noqa: F401
+
 SCENE = 'tracer_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
 OPERATION_COUNT = 1187  # SymPy count_ops of the emitted steps
@@ -67,60 +69,6 @@ _PARAMS = {
     'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
 }
 
-_EPS = numpy.finfo(numpy.float64).eps
-
-
-def _as_array(name, value):
-    try:
-        x = numpy.asarray(value, dtype=numpy.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
-    return x
-
-
-def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
-    if numpy.isnan(x).any():
-        raise ValueError(f"{name} contains NaN; valid range is {interval}")
-    bad = (x <= lo) if lo_open else (x < lo)
-    bad = bad | ((x >= hi) if hi_open else (x > hi))
-    if bad.any():
-        first = float(x[bad].flat[0]) if x.ndim else float(x)
-        raise ValueError(f"{name} must lie in {interval}, got {first!r}")
-
-
-def _prepare(args):
-    """Validate the inputs (name -> value) and broadcast them to a common shape."""
-    arrays = {}
-    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
-        x = _as_array(name, args[name])
-        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
-        arrays[name] = x
-    try:
-        shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k}={a.shape}" for k, a in arrays.items())
-        raise ValueError(f"parameter shapes do not broadcast: {shapes}") from None
-    return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
-
-
-def _monotone_newton(fun, x, maxiter=200):
-    """Newton's method for f(x) = 0 from a start to the right of the root of a function
-    that is convex and increasing there: the iterates decrease monotonically to the root.
-    ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
-    once the step turns non-positive: in exact arithmetic every step is positive, so a
-    non-positive one means the rounding noise of f has been reached (without this test an
-    element can cycle between two neighbouring floats).  Elements stop independently, so a
-    result does not depend on the other elements of the batch."""
-    done = numpy.zeros(numpy.shape(x), dtype=bool)
-    for _ in range(maxiter):
-        f, fp = fun(x)
-        step = numpy.where(done, 0.0, f / fp)
-        x = x - step
-        done = done | (numpy.abs(step) <= 4.0 * _EPS * numpy.abs(x)) | (step <= 0.0)
-        if done.all():
-            return x
-    raise RuntimeError("Newton iteration did not converge")  # pragma: no cover
-
 
 def evaluate(mu, omega, alpha, alpha0, phi, tex):
     """All outputs of the scene 'tracer_d3' at the given parameters (numpy broadcasting).
@@ -128,7 +76,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
     Raises ValueError naming the parameter when an input is outside its valid range,
     is NaN, or when the shapes do not broadcast.
     """
-    _args, _shape = _prepare({'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'tex': tex})
+    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'tex': tex})
     mu = _args['mu']
     omega = _args['omega']
     alpha = _args['alpha']

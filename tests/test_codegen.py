@@ -15,16 +15,17 @@ MODULES = ["tracer_d3.py", "tracer_dilute_d3.py", "tracer_d2.py", "limits_dilute
            "limits_equivalent_d3.py", "limits_mass_ratio_d3.py", "limits_weakly_inelastic_d3.py"]
 
 
-@pytest.mark.parametrize("name", MODULES)
+@pytest.mark.parametrize("name", MODULES + ["_runtime.py"])
 def test_imports_only_numpy(name):
+    """numpy, and the shared generated runtime (which imports numpy only)."""
     tree = ast.parse((GEN / name).read_text())
     imported = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             imported |= {a.name.split(".")[0] for a in node.names}
         elif isinstance(node, ast.ImportFrom):
-            imported.add((node.module or "").split(".")[0])
-    assert imported == {"numpy"}
+            imported.add("." * node.level + (node.module or "").split(".")[0])
+    assert imported == ({"numpy"} if name == "_runtime.py" else {"numpy", "._runtime"})
 
 
 def test_runs_with_sympy_and_mpmath_unavailable():

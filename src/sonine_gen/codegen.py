@@ -84,7 +84,10 @@ def _count_ops(scene: Scene) -> int:
     return total
 
 
-_RUNTIME = '''
+_RUNTIME = '''"""Input validation and the root solver shared by the generated modules (numpy only)."""
+
+import numpy
+
 _EPS = numpy.finfo(numpy.float64).eps
 
 
@@ -106,10 +109,11 @@ def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
         raise ValueError(f"{name} must lie in {interval}, got {first!r}")
 
 
-def _prepare(args):
-    """Validate the inputs (name -> value) and broadcast them to a common shape."""
+def _prepare(params, args):
+    """Validate the inputs (name -> value) against ``params`` (name -> (lo, hi, lo_open,
+    hi_open, interval text)) and broadcast them to a common shape."""
     arrays = {}
-    for name, (lo, hi, lo_open, hi_open, interval) in _PARAMS.items():
+    for name, (lo, hi, lo_open, hi_open, interval) in params.items():
         x = _as_array(name, args[name])
         _check_range(name, x, lo, hi, lo_open, hi_open, interval)
         arrays[name] = x
@@ -141,6 +145,11 @@ def _monotone_newton(fun, x, maxiter=200):
 '''
 
 
+def runtime_module(producer: str) -> str:
+    """``generated/_runtime.py``: the helpers every generated module imports (one copy)."""
+    return HEADER.format(producer=producer, scene="(shared runtime)", sympy_version=sp.__version__) + _RUNTIME.lstrip("\n")
+
+
 def numpy_module(scene: Scene, producer: str) -> str:
     scene = scene.pruned()
     pr = _printer()
@@ -156,6 +165,7 @@ def numpy_module(scene: Scene, producer: str) -> str:
     )
     lines.append('"""' + doc + '\n"""\n')
     lines.append("import numpy\n")
+    lines.append("from ._runtime import _monotone_newton, _prepare  # noqa: F401\n")
     lines.append(f"SCENE = {scene.name!r}")
     lines.append(f"OUTPUT_KEYS = {tuple(scene.outputs)!r}")
     lines.append(f"OPERATION_COUNT = {_count_ops(scene)}  # SymPy count_ops of the emitted steps\n")
@@ -164,8 +174,7 @@ def numpy_module(scene: Scene, producer: str) -> str:
     for p in params:
         hi = "float('inf')" if p.hi == float("inf") else repr(float(p.hi))
         lines.append(f"    {p.symbol.name!r}: ({p.lo!r}, {hi}, {p.lo_open!r}, {p.hi_open!r}, {p.interval()!r}),")
-    lines.append("}")
-    lines.append(_RUNTIME)
+    lines.append("}\n")
 
     # Roots: one residual function each.
     body: list[str] = []
@@ -208,7 +217,7 @@ def numpy_module(scene: Scene, producer: str) -> str:
             ind,
         )
     )
-    lines.append(f"{ind}_args, _shape = _prepare({{{', '.join(f'{a!r}: {a}' for a in argnames)}}})")
+    lines.append(f"{ind}_args, _shape = _prepare(_PARAMS, {{{', '.join(f'{a!r}: {a}' for a in argnames)}}})")
     for a in argnames:
         lines.append(f"{ind}{a} = _args[{a!r}]")
     lines.extend(body)

@@ -41,10 +41,7 @@ class _Twins:
         return sp.N(e.xreplace(env), 40)
 
     def _inline(self, x):
-        for name in reversed(list(self.defs)):
-            if name in x.free_symbols:
-                x = x.xreplace({name: self.defs[name]})
-        return x
+        return _inline_from(self.defs, x)
 
     def find(self, e: sp.Expr):
         v = (self._value(e, 0), self._value(e, 1))
@@ -179,6 +176,5 @@ def first_order(scene: Scene, name: str, doc: str, var: sp.Symbol, at, root_valu
         slope = sp.simplify((sp.diff(e, var) + sum(sp.diff(e, r) * dr for r, dr in slopes.items())).subs(point))
         outputs[k] = value + (var - at) * slope
         outputs[f"{k}_slope"] = slope
-    inputs = list(scene.inputs)
-    out = Scene(name, doc, inputs, [], outputs)
+    out = Scene(name, doc, scene.inputs, [], outputs)
     return out.pruned()

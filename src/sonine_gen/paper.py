@@ -88,6 +88,15 @@ def normalise(tex: str) -> str:
     return " ".join(s.split())
 
 
+def _plain_symbols(e: sp.Expr) -> sp.Expr:
+    """The parser's ``\\gamma_{s}`` -> positive ``gamma_s`` (names of :data:`NAMES`); ``pi`` -> pi."""
+    rename = {}
+    for s in e.free_symbols:
+        name = s.name.replace("\\", "").replace("{", "").replace("}", "")
+        rename[s] = sp.pi if name == "pi" else sp.Symbol(name, positive=True)
+    return e.xreplace(rename)
+
+
 def inline_statements(start: str, end: str, path: Path | str | None = None) -> list[str]:
     """The inline ``$...$`` formulas containing ``=`` in the paper's text from the first
     occurrence of ``start`` to the next occurrence of ``end`` (statements made in prose, e.g.
@@ -102,15 +111,7 @@ def parse_text(tex: str) -> list[sp.Expr]:
     """A chained equality ``a=b=c`` of the paper's prose -> [a, b, c] as SymPy expressions."""
     from sympy.parsing.latex import parse_latex
 
-    rename = {}
-
-    def fix(e):
-        for s in e.free_symbols:
-            name = s.name.replace("\\", "").replace("{", "").replace("}", "")
-            rename[s] = sp.pi if name == "pi" else sp.Symbol(name, positive=True)
-        return e.xreplace(rename)
-
-    return [fix(parse_latex(part)) for part in normalise(tex).split("=")]
+    return [_plain_symbols(parse_latex(part)) for part in normalise(tex).split("=")]
 
 
 def parse(label: str, path: Path | str | None = None, patch: tuple[str, str] | None = None) -> tuple[sp.Expr, sp.Expr]:
@@ -123,14 +124,5 @@ def parse(label: str, path: Path | str | None = None, patch: tuple[str, str] | N
         if patch[0] not in raw:
             raise ValueError(f"patch text {patch[0]!r} not found in equation {label}")
         raw = raw.replace(*patch)
-    tex = normalise(raw)
-    lhs, rhs = tex.split("=", 1)
-    rename = {}
-
-    def fix(e):
-        for s in e.free_symbols:
-            name = s.name.replace("\\", "").replace("{", "").replace("}", "")
-            rename[s] = sp.pi if name == "pi" else sp.Symbol(name, positive=True)
-        return e.xreplace(rename)
-
-    return fix(parse_latex(lhs)), fix(parse_latex(rhs))
+    lhs, rhs = normalise(raw).split("=", 1)
+    return _plain_symbols(parse_latex(lhs)), _plain_symbols(parse_latex(rhs))

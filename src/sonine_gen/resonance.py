@@ -56,15 +56,14 @@ def mask_affected(out: dict, near: float = NEAR_POLE) -> dict:
     return res
 
 
-def find_pole(f, lo: float, hi: float, tol: float = 1e-13, maxiter: int = 200) -> float:
-    """The parameter value in [lo, hi] where ``f(x)`` (relax_ratio along one parameter)
-    crosses 1, by bisection; raises ValueError if it does not cross."""
-    flo, fhi = f(lo) - 1, f(hi) - 1
+def bisect(f, lo: float, hi: float, tol: float = 1e-13, maxiter: int = 200) -> float:
+    """A sign change of ``f`` in [lo, hi], by bisection; raises ValueError if there is none."""
+    flo, fhi = f(lo), f(hi)
     if not flo * fhi < 0:
-        raise ValueError(f"relax_ratio - 1 does not change sign on [{lo}, {hi}] ({flo:.3g}, {fhi:.3g})")
+        raise ValueError(f"no sign change on [{lo}, {hi}] ({flo:.3g}, {fhi:.3g})")
     for _ in range(maxiter):
         mid = 0.5 * (lo + hi)
-        fm = f(mid) - 1
+        fm = f(mid)
         if fm == 0 or hi - lo < tol * abs(mid):
             return mid
         if (fm < 0) == (flo < 0):
@@ -74,15 +73,26 @@ def find_pole(f, lo: float, hi: float, tol: float = 1e-13, maxiter: int = 200) -
     return 0.5 * (lo + hi)
 
 
-def sign_changes(x, lam, ratio) -> list[tuple[str, float, float]]:
+def find_pole(f, lo: float, hi: float, tol: float = 1e-13) -> float:
+    """The parameter value in [lo, hi] where ``f(x)`` (relax_ratio along one parameter)
+    crosses 1."""
+    return bisect(lambda x: f(x) - 1, lo, hi, tol)
+
+
+def sign_changes(x, lam, ratio, f=None) -> list[tuple[str, float, float]]:
     """Sign changes of ``lam`` (Lambda, or any pole-carrying output) along a grid ``x``,
     each classified: ``"pole"`` where relax_ratio - 1 changes sign in the same interval (a
-    breakdown of the normal solution, not a marginal curve), ``"zero"`` otherwise.  Returns
-    (kind, x_left, x_right) for each bracketing interval."""
+    breakdown of the normal solution, not a marginal curve), ``"zero"`` otherwise.  With
+    ``f`` (the same quantity as a function of x), any other pole is caught too -- the D^T*
+    determinant nu1* + gamma0* - 2 gamma*/theta - zeta*/2 = 0 -- because at a zero |f| at the
+    bracket's midpoint lies below its ends and at a pole above.  Returns (kind, x_left,
+    x_right) for each bracketing interval."""
     x, lam, ratio = (np.asarray(a, dtype=float) for a in (x, lam, ratio))
     out = []
     for i in range(len(x) - 1):
         if np.sign(lam[i]) != np.sign(lam[i + 1]):
             pole = np.sign(ratio[i] - 1) != np.sign(ratio[i + 1] - 1)
+            if not pole and f is not None:
+                pole = abs(f(0.5 * (x[i] + x[i + 1]))) > max(abs(lam[i]), abs(lam[i + 1]))
             out.append(("pole" if pole else "zero", float(x[i]), float(x[i + 1])))
     return out

@@ -86,10 +86,6 @@ def _subexpressions(e: sp.Basic):
 
 
 # ---------------------------------------------------------------------------- printing
-class _Printer(LatexPrinter):
-    pass
-
-
 @dataclass
 class Equation:
     lhs: str  # LaTeX of the left-hand side (display only)
@@ -103,7 +99,6 @@ class Sheet:
 
     def __init__(self):
         self.macros: dict[str, str] = {}  # macro -> display LaTeX
-        self.owner: dict[str, str] = {}  # macro -> symbol name (uniqueness check)
         self.symbols: dict[str, sp.Symbol] = {}  # macro -> symbol (for reading back)
         self.sections: dict[str, list[Equation]] = {}  # scene name -> its equations
         self.n_aux = 0
@@ -112,10 +107,10 @@ class Sheet:
     # -- names
     def name(self, sym: sp.Symbol, display: str) -> str:
         m = macro(sym.name)
-        if self.owner.setdefault(m, sym.name) != sym.name:
-            raise ValueError(f"macro {m} would stand for both {self.owner[m]} and {sym.name}")
+        if self.symbols.setdefault(m, sym).name != sym.name:
+            raise ValueError(f"macro {m} would stand for both {self.symbols[m].name} and {sym.name}")
+        self.symbols[m] = sym  # the latest scene's symbol (same name, perhaps other assumptions)
         self.macros.setdefault(m, display)
-        self.symbols[m] = sym
         return m
 
     def _aux(self) -> tuple[sp.Symbol, str]:
@@ -123,7 +118,6 @@ class Sheet:
         m = _aux_macro(len(self.sections), self.n_aux)
         sym = sp.Symbol(f"_aux{len(self.sections)}_{self.n_aux}")
         self.macros[m] = rf"\kappa_{{{self.n_aux}}}"
-        self.owner[m] = sym.name
         self.symbols[m] = sym
         return sym, m
 
@@ -171,7 +165,7 @@ class Sheet:
     # -- LaTeX
     def render(self, eq: Equation) -> str:
         """One ``align*`` block; a top-level sum goes over as many lines as it needs."""
-        p = _Printer({"symbol_names": self._names})
+        p = LatexPrinter({"symbol_names": self._names})
         if isinstance(eq.expr, sp.Add):
             pieces = []
             for i, t in enumerate(p._as_ordered_terms(eq.expr)):
@@ -222,11 +216,16 @@ class Sheet:
         return "\n".join(rf"\newcommand{{{m}}}{{{{{d}}}}}" for m, d in self.macros.items())
 
 
+def tex_comment(header: str) -> str:
+    """The generated-file header (``#`` comment lines) as LaTeX comments."""
+    return "".join("%" + line.lstrip("#") + "\n" for line in header.splitlines())
+
+
 def document(sheet: Sheet, inputs: list[str], header: str) -> str:
     """``formulas.tex``: preamble with every macro, then ``\\input`` of each scene section.
     pdfTeX is told to omit dates and the trailer ID, so with SOURCE_DATE_EPOCH set the PDF is
     reproducible to the byte."""
-    out = ["%" + line.lstrip("#") for line in header.splitlines()]
+    out = [tex_comment(header).rstrip("\n")]
     out += [
         r"\documentclass[10pt]{article}",
         r"\usepackage{amsmath,amssymb}",

@@ -23,8 +23,8 @@ def delta_theta(Omega: sp.Expr, Omega0: sp.Expr, theta: sp.Symbol, tau0: sp.Symb
     theta Omega_theta D = -tau0 Omega_theta + Omega0_theta + Omega0_tau0 D.
     """
     D = sp.Symbol("_D")
-    A = theta * sp.diff(Omega, theta)  # linear relaxation rate of theta (times theta)
-    eq = sp.Eq(A * D, -tau0 * sp.diff(Omega, theta) + sp.diff(Omega0, theta) + sp.diff(Omega0, tau0) * D)
+    A, C = relaxation_rates(Omega, Omega0, theta, tau0)
+    eq = sp.Eq(A * D, -tau0 * sp.diff(Omega, theta) + sp.diff(Omega0, theta) + C * D)
     (sol,) = sp.solve(eq, D)
     return sol
 
