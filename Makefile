@@ -5,14 +5,14 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance phase clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance figures clean-venv
 
 all: generated
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[test,plot]"
+	$(PY) -m pip install --quiet -e ".[test,plot,sweep]"
 	touch $(STAMP)
 
 generated: $(STAMP)
@@ -55,9 +55,9 @@ tex: generated
 resonance: generated
 	$(PY) derivations/resonance_table.py
 
-# marginal segregation points and the resonance in the planes of Figs. 13-17 (~20 s)
-phase: generated
-	$(PY) derivations/phase_diagram.py
+# the paper's Figs. 1-4, 9-12, 13-17 and the stability map -> docs/figures/, docs/stability.md
+figures: generated
+	$(PY) derivations/paper_figures.py
 
 clean-venv:
 	rm -rf $(VENV)

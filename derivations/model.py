@@ -226,58 +226,109 @@ def disk_closure() -> dict[str, sp.Expr]:
 LAM0 = sp.Symbol("lam0", positive=True)
 
 # ------------------------------------------------------------------------ the model
-def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
-    """All steps of the model for a closure in dimension ``dim``; returns a namespace with
-    steps and outputs."""
-    d = sp.Integer(dim)  # noqa: F841  (shadows the module's d = 3 in the formulas below)
-    steps: list = []
-    S = {}
+class _Steps:
+    """The ordered steps of a model under construction and the symbols they define."""
 
-    def define(name, expr, label="", doc="", latex="", kind=real):
+    def __init__(self, closure: dict[str, sp.Expr], dim: int):
+        self.steps: list = []
+        self.S: dict[str, sp.Symbol] = {}
+        self.closure, self.dim = closure, dim
+        self.M0sym = pos("M0")
+
+    def define(self, name, expr, label="", doc="", latex="", kind=real):
         sym = kind(name)
-        steps.append(Def(sym, sp.sympify(expr), doc=doc, label=label, latex=latex))
-        S[name] = sym
+        self.steps.append(Def(sym, sp.sympify(expr), doc=doc, label=label, latex=latex))
+        self.S[name] = sym
         return sym
 
-    M0sym = pos("M0")
-
-    def engine(e):
+    def engine(self, e):
         """An expression of derivations/collision.py in this model's symbols (d = dim); the
         factor M - 1 = -M0 is named so that no 1 - M is formed in floating point."""
-        e = sp.factor(collision.reduced(e, dim))
-        e = e.replace(lambda z: z.is_Add and sp.expand(z - (M - 1)) == 0, lambda z: -M0sym)
-        return e.xreplace({collision.sbar: sbar_, collision.phi: closure["phi"]})
+        M = self.S["M"]
+        e = sp.factor(collision.reduced(e, self.dim))
+        e = e.replace(lambda z: z.is_Add and sp.expand(z - (M - 1)) == 0, lambda z: -self.M0sym)
+        return e.xreplace({collision.sbar: sbar_, collision.phi: self.closure["phi"]})
 
-    # --- closures (numbers are folded away by the scene)
-    M = define("M", M_, doc="m/(m+m0)", latex="M", kind=pos)
-    M0 = define("M0", M0_, doc="m0/(m+m0)", latex="M_0", kind=pos)
+
+def _closure_steps(m: _Steps, closure: dict[str, sp.Expr]) -> None:
+    """Closures and their phi-derivatives (5.1-5.3, 3.15, 2.10, 2.21); numbers are folded
+    away by the scene, unused steps pruned."""
+    define = m.define
+    define("M", M_, doc="m/(m+m0)", latex="M", kind=pos)
+    define("M0", M0_, doc="m0/(m+m0)", latex="M_0", kind=pos)
     chi = define("chi", closure["chi"], "5.1", latex=r"\chi^{(0)}", kind=pos)
     chi0 = define("chi0", closure["chi0"], "5.2", latex=r"\chi_0^{(0)}", kind=pos)
     for sym, e, label, tex_name in closure.get("_named", []):
         define(sym.name, e, label, latex=tex_name, kind=pos if sym.is_positive else real)
+    named_chi = {closure["chi"]: chi, closure["chi0"]: chi0}  # phi chi'/chi: divide by the step
+    define("phi_dlnchi", closure["phi_dlnchi"].xreplace(named_chi), latex=r"\phi\partial_\phi\ln\chi^{(0)}")
+    define("phi_dlnchi0", closure["phi_dlnchi0"].xreplace(named_chi), latex=r"\phi\partial_\phi\ln\chi_0^{(0)}")
+    define("pstar", closure["pstar"], "3.15", latex="p^*")
+    define("dpstar", closure["dpstar"], latex=r"\xi", doc="xi = p* + phi d p*/d phi (Sec. VIII)")
+    define("phi_dmu0", closure["phi_dmu0"], "5.3", latex=r"\phi\partial_\phi(\mu_0/T)")
+
+
+def _zeta_steps(m: _Steps):
+    """zeta* (2.17) and zeta0*(beta) from the engine (2.25); returns (zeta, zeta0 of _beta, _beta)."""
+    d = sp.Integer(m.dim)
+    zeta = m.define("zeta", sp.sqrt(2) * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * m.S["chi"] * (1 - alpha**2),
+                    "2.17", latex=r"\zeta^*")
+    beta_ = pos("_beta")
+    return zeta, m.engine(collision.frequencies()["zeta0"]).xreplace({pos("beta"): beta_}), beta_
+
+
+def _tracer_steps(m: _Steps, t0, zeta0_of_beta, beta_):
+    """beta (2.28), zeta0* and beta d zeta0*/d beta at the root tau0, and nu1*..nu6* (b3-b5,
+    b11-b13) from the moment engine (Appendix C is a check)."""
+    m.define("beta", mu / t0, "2.28", latex=r"\beta", kind=pos)
+    beta = m.S["beta"]
+    m.define("zeta0", zeta0_of_beta.subs(beta_, beta), "2.25", latex=r"\zeta_0^*")
+    m.define("beta_dzeta0", (beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta),
+             latex=r"\beta\partial_\beta\zeta_0^*")
+    fr = collision.frequencies()
+    labels = {"nu1": "b3", "nu2": "b4", "nu3": "b5", "nu4": "b11", "nu5": "b12", "nu6": "b13"}
+    for k in labels:
+        m.define(k, m.engine(fr[k]), labels[k], latex=rf"\nu_{k[-1]}^*")
+
+
+def _source_terms(m: _Steps, th_Dth, phiDph):
+    """Moments of the source terms 3.11 and 3.13 (derivations/collision.py) for given
+    theta*Delta_theta0 and phi*Delta_phi0: returns (tracer rows, K0 rows)."""
+    Dt, Dp = real("_theta_Dtheta"), real("_phi_Dphi")
+    src = {k: m.engine(v).xreplace({Dt: th_Dth, Dp: phiDph}) for k, v in collision.source_rows(Dt, Dp).items()}
+    return src, {k: m.engine(v) for k, v in collision.k0_terms().items()}
+
+
+def _segregation(m: _Steps, out: dict, k: int, DT_, D0_, D_) -> None:
+    """Segregation factor 8.3 in the k-th Sonine approximation, Lambda = Lambda_k + g* Lambda_g_k."""
+    pstar, dpstar = m.S["pstar"], m.S["dpstar"]
+    out.update(pstar=pstar, xi=dpstar)
+    out[f"Lambda_{k}"] = m.define(f"Lambda_{k}", (dpstar * DT_ - (D0_ + D_) * pstar) / (dpstar * D0_), "8.3",
+                                  latex=rf"\Lambda[{k}]")
+    out[f"Lambda_g_{k}"] = m.define(f"Lambda_g_{k}", -(D0_ + D_) / (dpstar * D0_), "8.3",
+                                    latex=rf"\partial_{{g^*}}\Lambda[{k}]")
+
+
+def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
+    """All steps of the model for a closure in dimension ``dim``; returns a namespace with
+    steps and outputs."""
+    d = sp.Integer(dim)  # noqa: F841  (shadows the module's d = 3 in the formulas below)
+    m = _Steps(closure, dim)
+    steps, S, define, engine = m.steps, m.S, m.define, m.engine
+    _closure_steps(m, closure)
+    M, M0, chi, chi0 = S["M"], S["M0"], S["chi"], S["chi0"]
+    phi_dlnchi, phi_dlnchi0, pstar, dpstar, phi_dmu0 = (
+        S[k] for k in ("phi_dlnchi", "phi_dlnchi0", "pstar", "dpstar", "phi_dmu0"))
     lam_ = define("lambda_", closure["lam"], "2.20", latex=r"\lambda", kind=pos)
     lam0 = define("lambda0", closure["lam0_over_lam"] * lam_, "3.10b", latex=r"\lambda_0", kind=pos)
     ph = closure["phi"]
-    named_chi = {closure["chi"]: chi, closure["chi0"]: chi0}  # phi chi'/chi: divide by the step
-    phi_dlnchi = define("phi_dlnchi", closure["phi_dlnchi"].xreplace(named_chi),
-                        latex=r"\phi\partial_\phi\ln\chi^{(0)}")
-    phi_dlnchi0 = define("phi_dlnchi0", closure["phi_dlnchi0"].xreplace(named_chi),
-                         latex=r"\phi\partial_\phi\ln\chi_0^{(0)}")
     phi_dlnR = define("phi_dlnR", closure["phi_dlnR"], latex=r"\phi\partial_\phi\ln R")
     phi_dlnlam = define("phi_dlnlam", closure["phi_dlnlam"], latex=r"\phi\partial_\phi\ln\lambda")
     phi_dlnlam0 = define("phi_dlnlam0", closure["phi_dlnlam0"], latex=r"\phi\partial_\phi\ln\lambda_0")
-    pstar = define("pstar", closure["pstar"], "3.15", latex="p^*")
-    dpstar = define("dpstar", closure["dpstar"], latex=r"\xi", doc="xi = p* + phi d p*/d phi (Sec. VIII)")
-    phi_dmu0 = define("phi_dmu0", closure["phi_dmu0"], "5.3", latex=r"\phi\partial_\phi(\mu_0/T)")
 
     # --- steady state of the grains (2.17, 2.18): with theta = (1+u)^-2 the cubic 2.18 is
     # u^3 + 3u^2 + 2u = eps, convex and increasing for u >= 0, no cancellation as alpha -> 1.
-    zeta = define(
-        "zeta",
-        sp.sqrt(2) * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * chi * (1 - alpha**2),
-        "2.17",
-        latex=r"\zeta^*",
-    )
+    zeta, zeta0_of_beta, beta_ = _zeta_steps(m)
     eps = define("eps", zeta / (2 * lam_), "2.20.1", latex=r"\varepsilon")
     u = pos("u_theta")
     steps.append(
@@ -294,8 +345,6 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     gamma = define("gamma", lam_ / sp.sqrt(th), latex=r"\gamma^*", kind=pos)
 
     # --- steady state of the tracer (2.27, 2.29)
-    beta_ = pos("_beta")
-    zeta0_of_beta = engine(collision.frequencies()["zeta0"]).xreplace({pos("beta"): beta_})  # from 2.25
     t0 = pos("tau0")
     gamma0_ = lam0 / sp.sqrt(th)
     c = M * (1 + alpha0) / 2
@@ -311,19 +360,10 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
             latex=r"\tau_0",
         )
     )
-    beta = define("beta", mu / t0, "2.28", latex=r"\beta", kind=pos)
     gamma0 = define("gamma0", lam0 / sp.sqrt(th), latex=r"\gamma_0^*", kind=pos)
-    zeta0 = define("zeta0", zeta0_of_beta.subs(beta_, beta), "2.25", latex=r"\zeta_0^*")
-    beta_dzeta0 = define(
-        "beta_dzeta0", (beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta),
-        latex=r"\beta\partial_\beta\zeta_0^*",
-    )
-
-    # --- collision frequencies b3-b5, b11-b13 from the moment engine (Appendix C is a check)
-    fr = collision.frequencies()
-    labels = {"nu1": "b3", "nu2": "b4", "nu3": "b5", "nu4": "b11", "nu5": "b12", "nu6": "b13"}
-    nu = {k: define(k, engine(fr[k]), labels[k], latex=rf"\nu_{k[-1]}^*") for k in labels}
-    nu1, nu2, nu3, nu4, nu5, nu6 = (nu[f"nu{i}"] for i in range(1, 7))
+    _tracer_steps(m, t0, zeta0_of_beta, beta_)
+    zeta0, beta_dzeta0 = S["zeta0"], S["beta_dzeta0"]
+    nu1, nu2, nu3, nu4, nu5, nu6 = (S[f"nu{i}"] for i in range(1, 7))
 
     # --- Delta_theta0, Delta_phi0 from d1-d2 by l'Hopital (derived, not typed)
     z, z0 = real("_zeta"), real("_zeta0")
@@ -380,10 +420,7 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     # --- source terms: moments of 3.11 and 3.13 (derivations/collision.py), the pressure
     # terms -(p/rho) df0/dV and -(dp/dn)/m df0/dV, whose V-moments are -mu p* and
     # -mu (p* + phi dp*/dphi) and whose S0-moments vanish
-    Dt, Dp = real("_theta_Dtheta"), real("_phi_Dphi")
-    src = {k: engine(v).xreplace({Dt: th * Dth, Dp: phiDph})
-           for k, v in collision.source_rows(Dt, Dp).items()}
-    k0 = {k: engine(v) for k, v in collision.k0_terms().items()}
+    src, k0 = _source_terms(m, th * Dth, phiDph)
     X1 = define("X1", src["X1_src"] - mu * pstar + k0["X1_K"], "b16", latex="X_1^*")
     X2 = define("X2", src["X2_src"] + k0["X2_K"], "b17", latex="X_2^*")
 
@@ -419,13 +456,88 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
         out[f"nu{i}"] = S[f"nu{i}"]
     out.update({"D0_1": D01, "D0_2": D02, "D_1": D1, "D_2": D2, "DT_1": DT1, "DT_2": DT2, "DU_1": DU1, "DU_2": DU2})
     out["relax_ratio"] = relax_ratio
-    # segregation factor 8.3, Lambda = Lambda_k + g* Lambda_g_k (thermal-diffusion segregation)
+    out["Phi"] = Phi  # couples D* to D^T* (b21): D* is free of D^T* where it is 0 (elastic)
+    # where the Sonine systems themselves fail (stability scan): the D^T* denominator of
+    # first Sonine and the 2x2 determinants of the D^T* and D0*/D*/D_U* systems
+    out["detT_1"] = define("detT_1", sysT.determinant(1), latex=r"\det{}_T[1]")
+    out["detT_2"] = define("detT_2", sysT.determinant(2), latex=r"\det{}_T[2]")
+    out["det0_2"] = define("det0_2", sys0.determinant(2), latex=r"\det{}_0[2]")
+    # tracer-mode decay rate per k^2 in the units t', r' of 6.5: d rho0_k/dt' = -s k^2 rho0_k (6.7)
+    for k, D0_ in ((1, D01), (2, D02)):
+        out[f"decay_{k}"] = define(f"decay_{k}", D0_ / (2 * sp.sqrt(2) * mu), "6.7", latex=rf"s[{k}]")
     for k, (DT_, D0_, D_) in {1: (DT1, D01, D1), 2: (DT2, D02, D2)}.items():
-        out[f"Lambda_{k}"] = define(f"Lambda_{k}", (dpstar * DT_ - (D0_ + D_) * pstar) / (dpstar * D0_), "8.3",
-                                    latex=rf"\Lambda[{k}]")
-        out[f"Lambda_g_{k}"] = define(f"Lambda_g_{k}", -(D0_ + D_) / (dpstar * D0_), "8.3",
-                                      latex=rf"\partial_{{g^*}}\Lambda[{k}]")
+        _segregation(m, out, k, DT_, D0_, D_)
     return SimpleNamespace(steps=steps, outputs=out, symbols=S, systems={"DT": sysT, "D0": sys0, "DU": sysU})
+
+
+def dry_closure() -> dict[str, sp.Expr]:
+    """Closures of the dry granular mixture at finite density (d = 3): those of
+    :func:`general_closure` without the gas phase (no R, lambda)."""
+    return {k: v for k, v in general_closure(named=False).items()
+            if k in ("chi", "chi0", "phi_dlnchi", "phi_dlnchi0", "pstar", "dpstar", "phi_dmu0", "phi")}
+
+
+def build_dry(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
+    """Dry granular mixture (no gas phase), first Sonine approximation (docs/dry_reference.md).
+
+    The reference state is the homogeneous cooling state, dT/dt = -zeta T, with tau0 fixed
+    by zeta0* = zeta* (the tracer cools at the rate of the grains).  In the first-order
+    Chapman-Enskog equations the time derivative of the reference state acts on the
+    unknowns: every first-Sonine coefficient scales as T^(1/2) at fixed n, so -zeta T d/dT
+    gives -zeta/2 on the D0, D, D^T rows; d/dt of the gradient, grad(d ln T/dt) =
+    -zeta/2 grad ln T - n dzeta/dn grad ln n, adds -zeta/2 to the D^T row and couples D to
+    D^T through Phi = n dzeta/dn / nu (3.6, 3.8 with gamma = 0 and d ln T/dt = -zeta in
+    place of the steady state).  tau0 does not depend on T here: Delta_theta0 = 0."""
+    m = _Steps(closure, dim)
+    S, define = m.S, m.define
+    _closure_steps(m, closure)
+    M, M0, chi0 = S["M"], S["M0"], S["chi0"]
+    zeta, zeta0_of_beta, beta_ = _zeta_steps(m)
+
+    # --- tau0 of the homogeneous cooling state: x (zeta0*(mu/x) - zeta*) = 0 with x = tau0.
+    # With zeta0* = K sqrt(1 + x/mu) (a - b/x) (2.27; a = 1 - cM, b = cM0, c = (1+alpha0)/2)
+    # the residual is convex for x > 0 and negative at x = 0+, so its one positive root is
+    # approached monotonically by Newton from any x with residual >= 0; x = max(2b/a,
+    # 4 mu zeta*^2/(K a)^2) is one (there zeta0* >= K sqrt(x/mu) a/2 >= zeta*).
+    d = sp.Integer(dim)
+    t0 = pos("tau0")
+    c = (1 + alpha0) / 2
+    a_, b_ = 1 - c * M, c * M0
+    K = 4 * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * chi0 * M * sbar_ ** (d - 1) * (1 + alpha0)  # 2.27
+    m.steps.append(Root(t0, t0 * (zeta0_of_beta.subs(beta_, mu / t0) - zeta),
+                        sp.Max(2 * b_ / a_, 4 * mu * zeta**2 / (K * a_) ** 2),
+                        doc="T0/T of the homogeneous cooling state (zeta0 = zeta)", label="",
+                        latex=r"\tau_0"))
+    _tracer_steps(m, t0, zeta0_of_beta, beta_)
+    zeta0, beta_dzeta0, nu1 = S["zeta0"], S["beta_dzeta0"], S["nu1"]
+    # phi d tau0/d phi at fixed T from F = tau0 (zeta* - zeta0*) = 0 (implicit function
+    # theorem; phi enters through chi and chi0, zeta* ~ chi, zeta0* ~ chi0)
+    z, z0 = real("_zeta"), real("_zeta0")
+    F = t0 * (z - z0)
+    dF_dt0 = -t0 * (-beta_dzeta0 / t0)  # d zeta0*/d tau0 = -(beta/tau0) d zeta0*/d beta
+    phi_dF = sp.diff(F, z) * z * S["phi_dlnchi"] + sp.diff(F, z0) * z0 * S["phi_dlnchi0"]
+    derived = (-phi_dF / dF_dt0).xreplace({z: zeta, z0: zeta0})
+    # the same in a fixed arrangement (sp.factor's sign placement depends on hash order)
+    phiDph_e = t0 * (zeta0 * S["phi_dlnchi0"] - zeta * S["phi_dlnchi"]) / beta_dzeta0
+    assert sp.cancel(derived - phiDph_e) == 0
+    phiDph = define("phi_Delta_phi0", phiDph_e, "", latex=r"\phi\Delta_{\phi,0}")
+    Phi = define("Phi_n", zeta * (1 + S["phi_dlnchi"]), latex=r"\Phi")  # n dzeta/dn / nu
+
+    src, k0 = _source_terms(m, sp.Integer(0), phiDph)
+    X1 = define("X1", src["X1_src"] - mu * S["pstar"] + k0["X1_K"], "b16", latex="X_1^*")
+    shift = zeta / 2  # -zeta T d/dT on a coefficient ~ T^(1/2)
+    sysT = SonineSystem(sp.Matrix([[nu1 - shift - zeta / 2]]), sp.Matrix([X1]))
+    sys0 = SonineSystem(sp.Matrix([[nu1 - shift]]), sp.Matrix([t0]))
+    out = {"tau0": t0, "zeta": zeta, "zeta0": zeta0, "nu1": nu1}
+    DT1 = define("DT_1", sysT.truncation(1)[0], latex=r"D^{T*}[1]")
+    D01 = define("D0_1", sys0.truncation(1)[0], latex=r"D_0^*[1]")
+    Y1 = define("Y1_1", Phi * DT1 + src["Y1_src"] - mu * S["dpstar"] + k0["Y1_mu0"] * S["phi_dmu0"], "b21",
+                latex=r"Y_1^*[1]")
+    D1 = define("D_1", SonineSystem(sys0.matrix, sp.Matrix([Y1])).truncation(1)[0], latex=r"D^*[1]")
+    out.update({"D0_1": D01, "D_1": D1, "DT_1": DT1, "Phi": Phi})
+    out["detT_1"] = define("detT_1", sysT.determinant(1), latex=r"\det{}_T[1]")  # pole of D^T*[1] at 0
+    _segregation(m, out, 1, DT1, D01, D1)
+    return SimpleNamespace(steps=m.steps, outputs=out, symbols=S, systems={"DT": sysT, "D0": sys0})
 
 
 GENERAL_DOC = """Tracer diffusion coefficients of a moderately dense granular suspension, d = 3.
@@ -452,6 +564,22 @@ def general_scene() -> Scene:
     return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs)
 
 
+DRY_DOC = """Dry granular mixture (no gas phase), tracer limit, d = 3, first Sonine approximation.
+
+The reference for the dashed lines of the paper's Figs. 13-17: the homogeneous cooling
+state, tau0 = T0/T fixed by zeta0* = zeta*, the time derivative of the reference state
+acting on the unknowns (derivation: docs/dry_reference.md).  Outputs D0*[1], D*[1],
+D^T*[1] reduced as in 4.8-4.9, Lambda_1 + g* Lambda_g_1 of 8.3.  At alpha = alpha0 = 1 it
+is the elastic molecular mixture (the suspension scene with gamma* = gamma0* = 0)."""
+
+
+@lru_cache(maxsize=None)
+def dry_scene() -> Scene:
+    ns = build_dry(dry_closure())
+    inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi")]
+    return Scene("tracer_dry_d3", DRY_DOC, inputs, ns.steps, ns.outputs)
+
+
 DISK_DOC = """Tracer diffusion coefficients of a moderately dense granular suspension of hard disks, d = 2.
 
 Outputs as the d = 3 scene except D* (no consistent tracer chemical potential for disks is
@@ -465,7 +593,7 @@ def disk_scene() -> Scene:
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0")] + [
         Param(phi, 0.0, 0.8, doc="solid area fraction (2.9, d = 2); the contact values diverge at 1"),
         PARAMS["lam"], PARAMS["lam0"]]
-    outputs = {k: v for k, v in ns.outputs.items() if not k.startswith(("D_", "Lambda"))}
+    outputs = {k: v for k, v in ns.outputs.items() if not k.startswith(("D_", "Lambda", "xi", "Phi"))}
     return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, outputs)
 
 
@@ -579,4 +707,5 @@ SCENES = [
     ("limits_weakly_inelastic_d3", weakly_inelastic_scene,
      r"Dilute, mechanically equivalent, first order in $1-\alpha$"),
     ("tracer_d2", disk_scene, "Hard disks, $d=2$"),
+    ("tracer_dry_d3", dry_scene, r"Dry granular mixture (no gas phase): homogeneous cooling state, first Sonine"),
 ]

@@ -36,6 +36,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -47,8 +55,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_elastic_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 290  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 313  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -106,34 +114,44 @@ def evaluate(mu, omega, lam):
     relax_A = -_c0_22
     relax_C = _c0_23
     relax_ratio = relax_C/relax_A
-    a_star = 15/(16*numpy.sqrt(2)*_c0_8 + 15*lam)  # a5
+    _c0_24 = numpy.sqrt(2)
+    a_star = 15/(16*_c0_24*_c0_8 + 15*lam)  # a5
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
     shift_T = _c0_22
-    _c0_24 = -mu
-    X1 = Delta_theta0 - _c0_2 + _c0_24 + _c0_2/M  # b16
+    _c0_25 = -mu
+    X1 = Delta_theta0 - _c0_2 + _c0_25 + _c0_2/M  # b16
     X2 = _c0_5*(Delta_theta0*_c0_5 - M + 1)/M0**2  # b17
-    DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c0_25 = nu2*nu5
-    _c0_26 = L11*L22
-    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_25 - _c0_26 - shift_T**2)  # b18
-    _c0_27 = L11**(-1.0)
-    D0_1 = _c0_27  # 4.12
-    _c0_28 = L22/(-_c0_25 + _c0_26)
-    D0_2 = _c0_28  # b20
-    DU_1 = _c0_21*_c0_27  # 4.14
-    DU_2 = _c0_21*_c0_28  # b25
-    Y1_1 = _c0_24  # b21
-    D_1 = Y1_1*_c0_27  # 4.13
-    D_2 = Y1_1*_c0_28  # b22
-    _c0_29 = D0_1**(-1.0)
-    _c0_30 = D0_1 + D_1
-    Lambda_1 = _c0_29*(DT_1 - _c0_30)  # 8.3
-    Lambda_g_1 = -_c0_29*_c0_30  # 8.3
-    _c0_31 = D0_2**(-1.0)
-    _c0_32 = D0_2 + D_2
-    Lambda_2 = _c0_31*(DT_2 - _c0_32)  # 8.3
-    Lambda_g_2 = -_c0_31*_c0_32  # 8.3
+    _c0_26 = L11 - shift_T
+    DT_1 = X1/_c0_26  # 4.11
+    _c0_27 = nu2*nu5
+    _c0_28 = L11*L22
+    _c0_29 = L11*shift_T + L22*shift_T + _c0_27 - _c0_28 - shift_T**2
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/_c0_29  # b18
+    _c0_30 = L11**(-1.0)
+    D0_1 = _c0_30  # 4.12
+    _c0_31 = -_c0_27 + _c0_28
+    _c0_32 = L22/_c0_31
+    D0_2 = _c0_32  # b20
+    DU_1 = _c0_21*_c0_30  # 4.14
+    DU_2 = _c0_21*_c0_32  # b25
+    Y1_1 = _c0_25  # b21
+    D_1 = Y1_1*_c0_30  # 4.13
+    D_2 = Y1_1*_c0_32  # b22
+    detT_1 = _c0_26
+    detT_2 = -_c0_29
+    det0_2 = _c0_31
+    _c0_33 = (1/4)*_c0_2*_c0_24
+    decay_1 = D0_1*_c0_33  # 6.7
+    decay_2 = D0_2*_c0_33  # 6.7
+    _c0_34 = D0_1**(-1.0)
+    _c0_35 = D0_1 + D_1
+    Lambda_1 = _c0_34*(DT_1 - _c0_35)  # 8.3
+    Lambda_g_1 = -_c0_34*_c0_35  # 8.3
+    _c0_36 = D0_2**(-1.0)
+    _c0_37 = D0_2 + D_2
+    Lambda_2 = _c0_36*(DT_2 - _c0_37)  # 8.3
+    Lambda_g_2 = -_c0_36*_c0_37  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -156,6 +174,14 @@ def evaluate(mu, omega, lam):
         'DU_1': DU_1,
         'DU_2': DU_2,
         'relax_ratio': relax_ratio,
+        'Phi': 0,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': 1,
+        'xi': 1,
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
@@ -267,6 +293,46 @@ def DU_2(mu, omega, lam):
 def relax_ratio(mu, omega, lam):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, lam)['relax_ratio']
+
+
+def Phi(mu, omega, lam):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['Phi']
+
+
+def detT_1(mu, omega, lam):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['detT_1']
+
+
+def detT_2(mu, omega, lam):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['detT_2']
+
+
+def det0_2(mu, omega, lam):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['det0_2']
+
+
+def decay_1(mu, omega, lam):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['decay_1']
+
+
+def decay_2(mu, omega, lam):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['decay_2']
+
+
+def pstar(mu, omega, lam):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['pstar']
+
+
+def xi(mu, omega, lam):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, lam)['xi']
 
 
 def Lambda_1(mu, omega, lam):

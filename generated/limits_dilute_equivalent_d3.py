@@ -35,6 +35,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -46,8 +54,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_equivalent_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 217  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 238  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -76,49 +84,59 @@ def evaluate(alpha, lam):
     _c1_0 = lam/numpy.sqrt(theta)
     gamma = _c1_0
     _c1_1 = alpha + 1
-    _c1_2 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)
-    _c1_3 = _c1_1*_c1_2
-    _c1_4 = (1/6)*_c1_3
-    beta_dzeta0 = _c1_4*(-alpha - 3)
-    nu1 = (2/3)*_c1_3  # b3
-    nu2 = _c1_4  # b4
-    nu3 = -1/6*_c1_1*_c1_2  # b5
-    _c1_5 = alpha**2
-    nu4 = (1/60)*_c1_3*(12*_c1_5 - 51*alpha + 98)  # b11
-    nu5 = (1/15)*_c1_3*(4*_c1_5 - 11*alpha + 8)  # b12
-    nu6 = -1/20*_c1_3*alpha*(4*alpha + 5)  # b13
+    _c1_2 = numpy.sqrt(2)
+    _c1_3 = numpy.sqrt(numpy.pi)*_c1_2
+    _c1_4 = _c1_1*_c1_3
+    _c1_5 = (1/6)*_c1_4
+    beta_dzeta0 = _c1_5*(-alpha - 3)
+    nu1 = (2/3)*_c1_4  # b3
+    nu2 = _c1_5  # b4
+    nu3 = -1/6*_c1_1*_c1_3  # b5
+    _c1_6 = alpha**2
+    nu4 = (1/60)*_c1_4*(12*_c1_6 - 51*alpha + 98)  # b11
+    nu5 = (1/15)*_c1_4*(4*_c1_6 - 11*alpha + 8)  # b12
+    nu6 = -1/20*_c1_4*alpha*(4*alpha + 5)  # b13
     relax_A = lam*(theta - 3)/theta**(3/2)
     relax_C = -2*_c1_0 + beta_dzeta0 - zeta
     relax_ratio = relax_C/relax_A
-    nu_kappa = -1/30*_c1_3*(33*alpha - 49)  # a7
-    _c1_6 = 2*gamma
-    a_star = 2/(_c1_6 + 2*nu_kappa - 3*zeta)  # a5
-    _c1_7 = 3*gamma
-    c_star = a_star*zeta/(_c1_7 + nu_kappa)  # a6
+    nu_kappa = -1/30*_c1_4*(33*alpha - 49)  # a7
+    _c1_7 = 2*gamma
+    a_star = 2/(_c1_7 + 2*nu_kappa - 3*zeta)  # a5
+    _c1_8 = 3*gamma
+    c_star = a_star*zeta/(_c1_8 + nu_kappa)  # a6
     L11 = gamma + nu1
-    _c1_8 = _c1_6/theta
-    L21 = _c1_6 - _c1_8 + nu5  # b15
-    L22 = _c1_7 + nu4
-    shift_T = _c1_8 + (1/2)*zeta
-    _c1_9 = a_star*nu3
-    _c1_10 = a_star*nu6
-    _c1_11 = L21*nu2
-    _c1_12 = L11*L22
-    _c1_13 = (L11*shift_T + L22*shift_T + _c1_11 - _c1_12 - shift_T**2)**(-1.0)
-    DT_2 = _c1_13*(L22*_c1_9 - _c1_10*nu2 - _c1_9*shift_T + nu2)  # b18
-    a0_2 = _c1_13*(L11*a_star*nu6 - L11 - L21*_c1_9 - _c1_10*shift_T + shift_T)  # b22.3
-    _c1_14 = L11**(-1.0)
-    D0_1 = _c1_14  # 4.12
-    _c1_15 = (-_c1_11 + _c1_12)**(-1.0)
-    D0_2 = L22*_c1_15  # b20
+    _c1_9 = _c1_7/theta
+    L21 = _c1_7 - _c1_9 + nu5  # b15
+    L22 = _c1_8 + nu4
+    shift_T = _c1_9 + (1/2)*zeta
+    _c1_10 = a_star*nu3
+    _c1_11 = a_star*nu6
+    _c1_12 = L21*nu2
+    _c1_13 = L11*L22
+    _c1_14 = L11*shift_T + L22*shift_T + _c1_12 - _c1_13 - shift_T**2
+    _c1_15 = _c1_14**(-1.0)
+    DT_2 = _c1_15*(L22*_c1_10 - _c1_10*shift_T - _c1_11*nu2 + nu2)  # b18
+    _c1_16 = L11 - shift_T
+    a0_2 = _c1_15*(L11*a_star*nu6 - L21*_c1_10 - _c1_11*shift_T - _c1_16)  # b22.3
+    _c1_17 = L11**(-1.0)
+    D0_1 = _c1_17  # 4.12
+    _c1_18 = -_c1_12 + _c1_13
+    _c1_19 = _c1_18**(-1.0)
+    D0_2 = L22*_c1_19  # b20
     Y1_2 = DT_2*zeta - 1  # b22.1
     Y2_2 = a0_2*zeta  # b22.2
-    D_1 = -_c1_14  # 4.13
-    D_2 = _c1_15*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
-    _c1_16 = D0_2**(-1.0)
-    _c1_17 = D0_2 + D_2
-    Lambda_2 = _c1_16*(DT_2 - _c1_17)  # 8.3
-    Lambda_g_2 = -_c1_16*_c1_17  # 8.3
+    D_1 = -_c1_17  # 4.13
+    D_2 = _c1_19*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    detT_1 = _c1_16
+    detT_2 = -_c1_14
+    det0_2 = _c1_18
+    _c1_20 = (1/4)*_c1_2
+    decay_1 = D0_1*_c1_20  # 6.7
+    decay_2 = D0_2*_c1_20  # 6.7
+    _c1_21 = D0_2**(-1.0)
+    _c1_22 = D0_2 + D_2
+    Lambda_2 = _c1_21*(DT_2 - _c1_22)  # 8.3
+    Lambda_g_2 = -_c1_21*_c1_22  # 8.3
     _out = {
         'theta': theta,
         'tau0': 1,
@@ -141,6 +159,14 @@ def evaluate(alpha, lam):
         'DU_1': 0,
         'DU_2': 0,
         'relax_ratio': relax_ratio,
+        'Phi': zeta,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': 1,
+        'xi': 1,
         'Lambda_1': 0,
         'Lambda_g_1': 0,
         'Lambda_2': Lambda_2,
@@ -252,6 +278,46 @@ def DU_2(alpha, lam):
 def relax_ratio(alpha, lam):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(alpha, lam)['relax_ratio']
+
+
+def Phi(alpha, lam):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['Phi']
+
+
+def detT_1(alpha, lam):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['detT_1']
+
+
+def detT_2(alpha, lam):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['detT_2']
+
+
+def det0_2(alpha, lam):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['det0_2']
+
+
+def decay_1(alpha, lam):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['decay_1']
+
+
+def decay_2(alpha, lam):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['decay_2']
+
+
+def pstar(alpha, lam):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['pstar']
+
+
+def xi(alpha, lam):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, lam)['xi']
 
 
 def Lambda_1(alpha, lam):

@@ -35,6 +35,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DT_2``
 * ``DU_1``
 * ``DU_2``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -46,8 +54,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_elastic_bath_free_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 218  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 231  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -97,20 +105,26 @@ def evaluate(mu, omega):
     X2 = _c0_11*(1 - M)/M0**2  # b17
     _c0_20 = nu1**(-1.0)
     DT_1 = X1*_c0_20  # 4.11
-    _c0_21 = (nu1*nu4 - nu2*nu5)**(-1.0)
-    _c0_22 = 15*numpy.sqrt(2)
-    DT_2 = (1/32)*_c0_21*(_c0_22*nu2*nu6 - _c0_22*nu3*nu4 + 32*_c0_3*(X1*nu4 - X2*nu2))/_c0_3  # b18
+    _c0_21 = nu1*nu4 - nu2*nu5
+    _c0_22 = _c0_21**(-1.0)
+    _c0_23 = numpy.sqrt(2)
+    _c0_24 = 15*_c0_23
+    DT_2 = (1/32)*_c0_22*(_c0_24*nu2*nu6 - _c0_24*nu3*nu4 + 32*_c0_3*(X1*nu4 - X2*nu2))/_c0_3  # b18
     D0_1 = _c0_20  # 4.12
-    _c0_23 = _c0_21*nu4
-    D0_2 = _c0_23  # b20
+    _c0_25 = _c0_22*nu4
+    D0_2 = _c0_25  # b20
     Y1_1 = -mu  # b21
     D_1 = Y1_1*_c0_20  # 4.13
-    D_2 = Y1_1*_c0_23  # b22
+    D_2 = Y1_1*_c0_25  # b22
+    detT_2 = _c0_21
+    _c0_26 = (1/4)*_c0_19*_c0_23
+    decay_1 = D0_1*_c0_26  # 6.7
+    decay_2 = D0_2*_c0_26  # 6.7
     Lambda_g_1 = (-D0_1 - D_1)/D0_1  # 8.3
-    _c0_24 = D0_2**(-1.0)
-    _c0_25 = D0_2 + D_2
-    Lambda_2 = _c0_24*(DT_2 - _c0_25)  # 8.3
-    Lambda_g_2 = -_c0_24*_c0_25  # 8.3
+    _c0_27 = D0_2**(-1.0)
+    _c0_28 = D0_2 + D_2
+    Lambda_2 = _c0_27*(DT_2 - _c0_28)  # 8.3
+    Lambda_g_2 = -_c0_27*_c0_28  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -132,6 +146,14 @@ def evaluate(mu, omega):
         'DT_2': DT_2,
         'DU_1': 0,
         'DU_2': 0,
+        'Phi': 0,
+        'detT_1': nu1,
+        'detT_2': detT_2,
+        'det0_2': detT_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': 1,
+        'xi': 1,
         'Lambda_1': 0,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
@@ -238,6 +260,46 @@ def DU_1(mu, omega):
 def DU_2(mu, omega):
     """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega)['DU_2']
+
+
+def Phi(mu, omega):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['Phi']
+
+
+def detT_1(mu, omega):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['detT_1']
+
+
+def detT_2(mu, omega):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['detT_2']
+
+
+def det0_2(mu, omega):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['det0_2']
+
+
+def decay_1(mu, omega):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['decay_1']
+
+
+def decay_2(mu, omega):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['decay_2']
+
+
+def pstar(mu, omega):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['pstar']
+
+
+def xi(mu, omega):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega)['xi']
 
 
 def Lambda_1(mu, omega):

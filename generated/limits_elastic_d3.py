@@ -37,6 +37,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -48,8 +56,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_elastic_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 498  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 521  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -91,22 +99,22 @@ def evaluate(mu, omega, phi, tex):
     R = (1/2)*(_c0_12*(-3*numpy.sqrt(phi) - 2) - 20*phi)/_c0_3  # 2.10
     _c0_13 = omega*phi
     R0 = R + (1/500)*(R - 1)*(omega - 1)*(_c0_13*(5669*_c0_8 - 4548*phi + 1330) + 500)  # 2.21
-    _c0_14 = numpy.sqrt(2)
-    lambda_ = (1/12)*numpy.pi*R*_c0_14/(phi*numpy.sqrt(tex))  # 2.20
-    _c0_15 = mu**(-1.0)
-    lambda0 = R0*_c0_15*lambda_*omega/R  # 3.10b
-    _c0_16 = 2*phi
-    _c0_17 = _c0_16*_c0_2
-    pstar = _c0_5*(_c0_17 + _c0_4)  # 3.15
-    _c0_18 = 3*phi
-    dpstar = (_c0_12 + _c0_16*(2*_c0_11 - _c0_18*_c0_2) + _c0_17*_c0_3)/_c0_12
-    _c0_19 = 4*phi
-    _c0_20 = phi**3
-    _c0_21 = 3*omega
-    _c0_22 = omega**3
-    _c0_23 = 3*_c0_9
-    _c0_24 = 3*_c0_8
-    phi_dmu0 = phi*(-9*_c0_10 - 6*_c0_13 + _c0_18*_c0_9 - _c0_18 + _c0_19*_c0_22 - 2*_c0_20*_c0_22 + _c0_20*_c0_23 - _c0_20 + _c0_21*_c0_8 + _c0_21 + _c0_22*_c0_24 + _c0_22 + _c0_23 + _c0_24 + 1)/(-_c0_19 - 4*_c0_20 + 6*_c0_8 + phi**4 + 1)  # 5.3
+    _c0_14 = 2*phi
+    _c0_15 = _c0_14*_c0_2
+    pstar = _c0_5*(_c0_15 + _c0_4)  # 3.15
+    _c0_16 = 3*phi
+    dpstar = (_c0_12 + _c0_14*(2*_c0_11 - _c0_16*_c0_2) + _c0_15*_c0_3)/_c0_12
+    _c0_17 = 4*phi
+    _c0_18 = phi**3
+    _c0_19 = 3*omega
+    _c0_20 = omega**3
+    _c0_21 = 3*_c0_9
+    _c0_22 = 3*_c0_8
+    phi_dmu0 = phi*(-9*_c0_10 - 6*_c0_13 + _c0_16*_c0_9 - _c0_16 + _c0_17*_c0_20 - 2*_c0_18*_c0_20 + _c0_18*_c0_21 - _c0_18 + _c0_19*_c0_8 + _c0_19 + _c0_20*_c0_22 + _c0_20 + _c0_21 + _c0_22 + 1)/(-_c0_17 - 4*_c0_18 + 6*_c0_8 + phi**4 + 1)  # 5.3
+    _c0_23 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_23/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_24 = mu**(-1.0)
+    lambda0 = R0*_c0_24*lambda_*omega/R  # 3.10b
     _c0_25 = numpy.sqrt(_c0_0)
     _c0_26 = _c0_25**(-1.0)
     _c0_27 = M*mu
@@ -139,37 +147,46 @@ def evaluate(mu, omega, phi, tex):
     relax_A = -_c0_44
     relax_C = _c0_45
     relax_ratio = relax_C/relax_A
-    nu_kappa = (16/15)*_c0_14*_c0_30*chi  # a7
+    nu_kappa = (16/15)*_c0_23*_c0_30*chi  # a7
     a_star = ((12/5)*chi*phi + 1)/(lambda_ + nu_kappa)  # a5
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
     shift_T = _c0_44
     _c0_46 = M0*_c0_6**3*chi0*phi
-    X1 = Delta_theta0 - _c0_15 + _c0_46 - mu*pstar + _c0_15/M  # b16
+    X1 = Delta_theta0 - _c0_24 + _c0_46 - mu*pstar + _c0_24/M  # b16
     X2 = (1/5)*_c0_27*(5*Delta_theta0*_c0_27 - 5*M + 6*_c0_41*_c0_46*(4*M + 4*_c0_27 - 3) + 5)/M0**2  # b17
-    DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c0_47 = nu2*nu5
-    _c0_48 = L11*L22
-    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/(L11*shift_T + L22*shift_T + _c0_47 - _c0_48 - shift_T**2)  # b18
-    _c0_49 = L11**(-1.0)
-    D0_1 = _c0_49  # 4.12
-    _c0_50 = L22/(-_c0_47 + _c0_48)
-    D0_2 = _c0_50  # b20
-    DU_1 = _c0_43*_c0_49  # 4.14
-    DU_2 = _c0_43*_c0_50  # b25
-    _c0_51 = M0*phi_dmu0
-    Y1_1 = _c0_15*_c0_51 + _c0_51 - dpstar*mu  # b21
-    D_1 = Y1_1*_c0_49  # 4.13
-    D_2 = Y1_1*_c0_50  # b22
-    _c0_52 = D0_1 + D_1
-    _c0_53 = dpstar**(-1.0)
-    _c0_54 = _c0_53/D0_1
-    Lambda_1 = _c0_54*(DT_1*dpstar - _c0_52*pstar)  # 8.3
-    Lambda_g_1 = -_c0_52*_c0_54  # 8.3
-    _c0_55 = D0_2 + D_2
-    _c0_56 = _c0_53/D0_2
-    Lambda_2 = _c0_56*(DT_2*dpstar - _c0_55*pstar)  # 8.3
-    Lambda_g_2 = -_c0_55*_c0_56  # 8.3
+    _c0_47 = L11 - shift_T
+    DT_1 = X1/_c0_47  # 4.11
+    _c0_48 = nu2*nu5
+    _c0_49 = L11*L22
+    _c0_50 = L11*shift_T + L22*shift_T + _c0_48 - _c0_49 - shift_T**2
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/_c0_50  # b18
+    _c0_51 = L11**(-1.0)
+    D0_1 = _c0_51  # 4.12
+    _c0_52 = -_c0_48 + _c0_49
+    _c0_53 = L22/_c0_52
+    D0_2 = _c0_53  # b20
+    DU_1 = _c0_43*_c0_51  # 4.14
+    DU_2 = _c0_43*_c0_53  # b25
+    _c0_54 = M0*phi_dmu0
+    Y1_1 = _c0_24*_c0_54 + _c0_54 - dpstar*mu  # b21
+    D_1 = Y1_1*_c0_51  # 4.13
+    D_2 = Y1_1*_c0_53  # b22
+    detT_1 = _c0_47
+    detT_2 = -_c0_50
+    det0_2 = _c0_52
+    _c0_55 = (1/4)*_c0_23*_c0_24
+    decay_1 = D0_1*_c0_55  # 6.7
+    decay_2 = D0_2*_c0_55  # 6.7
+    _c0_56 = D0_1 + D_1
+    _c0_57 = dpstar**(-1.0)
+    _c0_58 = _c0_57/D0_1
+    Lambda_1 = _c0_58*(DT_1*dpstar - _c0_56*pstar)  # 8.3
+    Lambda_g_1 = -_c0_56*_c0_58  # 8.3
+    _c0_59 = D0_2 + D_2
+    _c0_60 = _c0_57/D0_2
+    Lambda_2 = _c0_60*(DT_2*dpstar - _c0_59*pstar)  # 8.3
+    Lambda_g_2 = -_c0_59*_c0_60  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -192,6 +209,14 @@ def evaluate(mu, omega, phi, tex):
         'DU_1': DU_1,
         'DU_2': DU_2,
         'relax_ratio': relax_ratio,
+        'Phi': 0,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': pstar,
+        'xi': dpstar,
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
@@ -303,6 +328,46 @@ def DU_2(mu, omega, phi, tex):
 def relax_ratio(mu, omega, phi, tex):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, phi, tex)['relax_ratio']
+
+
+def Phi(mu, omega, phi, tex):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['Phi']
+
+
+def detT_1(mu, omega, phi, tex):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['detT_1']
+
+
+def detT_2(mu, omega, phi, tex):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['detT_2']
+
+
+def det0_2(mu, omega, phi, tex):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['det0_2']
+
+
+def decay_1(mu, omega, phi, tex):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['decay_1']
+
+
+def decay_2(mu, omega, phi, tex):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['decay_2']
+
+
+def pstar(mu, omega, phi, tex):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['pstar']
+
+
+def xi(mu, omega, phi, tex):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, phi, tex)['xi']
 
 
 def Lambda_1(mu, omega, phi, tex):

@@ -36,6 +36,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -47,8 +55,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_equivalent_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 405  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 426  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -80,18 +88,18 @@ def evaluate(alpha, phi, tex):
     R = (1/2)*_c0_4*(-_c0_5*_c0_7 - 20*phi)  # 2.10
     _c0_8 = _c0_1**2
     phi_dR = (1/4)*_c0_3*_c0_6*(-3*_c0_1**6 - 6*_c0_1**5*_c0_6*_c0_7 + 40*_c0_1*phi**(3/2) - 40*_c0_6*_c0_8)
-    _c0_9 = numpy.sqrt(2)
-    lambda_ = (1/12)*numpy.pi*R*_c0_9/(phi*numpy.sqrt(tex))  # 2.20
-    _c0_10 = 2*phi
-    phi_dlnchi = _c0_4*phi*(5 - _c0_10)/_c0_0
+    _c0_9 = 2*phi
+    phi_dlnchi = _c0_4*phi*(5 - _c0_9)/_c0_0
+    _c0_10 = alpha + 1
+    _c0_11 = _c0_0*phi
+    _c0_12 = _c0_10*_c0_11
+    pstar = _c0_3*(_c0_12 + _c0_2)  # 3.15
+    dpstar = (_c0_1*_c0_12 + _c0_10*phi*(-3*_c0_11 + 2*_c0_8) + _c0_5)/_c0_5
+    phi_dmu0 = _c0_9*(4 - phi)/(phi**4 - 4*phi**3 + 6*phi**2 - 4*phi + 1)  # 5.3
+    _c0_13 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_13/(phi*numpy.sqrt(tex))  # 2.20
     phi_dlnR = phi_dR/R
-    _c0_11 = alpha + 1
-    _c0_12 = _c0_0*phi
-    _c0_13 = _c0_11*_c0_12
-    pstar = _c0_3*(_c0_13 + _c0_2)  # 3.15
-    dpstar = (_c0_1*_c0_13 + _c0_11*phi*(-3*_c0_12 + 2*_c0_8) + _c0_5)/_c0_5
-    phi_dmu0 = _c0_10*(4 - phi)/(phi**4 - 4*phi**3 + 6*phi**2 - 4*phi + 1)  # 5.3
-    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_9*chi*(1 - alpha**2)  # 2.17
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_13*chi*(1 - alpha**2)  # 2.17
     eps = (1/2)*zeta/lambda_  # 2.20.1
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
@@ -101,57 +109,66 @@ def evaluate(alpha, phi, tex):
     theta = (u_theta + 1)**(-2.0)  # 2.18
     _c1_0 = lambda_/numpy.sqrt(theta)
     gamma = _c1_0
-    _c1_1 = alpha + 1
-    _c1_2 = _c1_1*chi
-    _c1_3 = numpy.sqrt(2)*numpy.sqrt(numpy.pi)*_c1_2
-    _c1_4 = (1/6)*_c1_3
-    beta_dzeta0 = _c1_4*(-alpha - 3)
-    nu1 = (2/3)*_c1_3  # b3
-    nu2 = _c1_4  # b4
-    nu3 = -_c1_4  # b5
-    _c1_5 = alpha**2
-    nu4 = (1/60)*_c1_3*(12*_c1_5 - 51*alpha + 98)  # b11
-    nu5 = (1/15)*_c1_3*(4*_c1_5 - 11*alpha + 8)  # b12
-    nu6 = -1/20*_c1_3*alpha*(4*alpha + 5)  # b13
+    _c1_1 = numpy.sqrt(2)
+    _c1_2 = alpha + 1
+    _c1_3 = _c1_2*chi
+    _c1_4 = numpy.sqrt(numpy.pi)*_c1_1*_c1_3
+    _c1_5 = (1/6)*_c1_4
+    beta_dzeta0 = _c1_5*(-alpha - 3)
+    nu1 = (2/3)*_c1_4  # b3
+    nu2 = _c1_5  # b4
+    nu3 = -_c1_5  # b5
+    _c1_6 = alpha**2
+    nu4 = (1/60)*_c1_4*(12*_c1_6 - 51*alpha + 98)  # b11
+    nu5 = (1/15)*_c1_4*(4*_c1_6 - 11*alpha + 8)  # b12
+    nu6 = -1/20*_c1_4*alpha*(4*alpha + 5)  # b13
     relax_A = lambda_*(theta - 3)/theta**(3/2)
     relax_C = -2*_c1_0 + beta_dzeta0 - zeta
     relax_ratio = relax_C/relax_A
-    nu_kappa = -1/30*_c1_3*(33*alpha - 49)  # a7
-    _c1_6 = 2*gamma
-    _c1_7 = _c1_1**2*chi*phi*(2*alpha - 1)
-    a_star = (2/5)*(3*_c1_7 + 5)/(_c1_6 + 2*nu_kappa - 3*zeta)  # a5
-    _c1_8 = theta**(-1.0)
-    Phi_n = _c1_8*(_c1_6*phi_dlnR*(theta - 1) + theta*zeta*(phi_dlnchi + 1))
-    _c1_9 = 3*gamma
-    _c1_10 = alpha*(alpha - 1)
-    c_star = (Phi_n*a_star + (3/5)*_c1_10*_c1_2*phi*(phi_dlnchi + 2))/(_c1_9 + nu_kappa)  # a6
+    nu_kappa = -1/30*_c1_4*(33*alpha - 49)  # a7
+    _c1_7 = 2*gamma
+    _c1_8 = _c1_2**2*chi*phi*(2*alpha - 1)
+    a_star = (2/5)*(3*_c1_8 + 5)/(_c1_7 + 2*nu_kappa - 3*zeta)  # a5
+    _c1_9 = theta**(-1.0)
+    Phi_n = _c1_9*(_c1_7*phi_dlnR*(theta - 1) + theta*zeta*(phi_dlnchi + 1))
+    _c1_10 = 3*gamma
+    _c1_11 = alpha*(alpha - 1)
+    c_star = (Phi_n*a_star + (3/5)*_c1_11*_c1_3*phi*(phi_dlnchi + 2))/(_c1_10 + nu_kappa)  # a6
     L11 = gamma + nu1
-    _c1_11 = _c1_6*_c1_8
-    L21 = -_c1_11 + _c1_6 + nu5  # b15
-    L22 = _c1_9 + nu4
-    shift_T = _c1_11 + (1/2)*zeta
-    X2 = (3/5)*_c1_7 + 1  # b17
-    _c1_12 = a_star*nu3
-    _c1_13 = a_star*nu6
-    _c1_14 = L21*nu2
-    _c1_15 = L11*L22
-    _c1_16 = (L11*shift_T + L22*shift_T + _c1_14 - _c1_15 - shift_T**2)**(-1.0)
-    DT_2 = _c1_16*(L22*_c1_12 + X2*nu2 - _c1_12*shift_T - _c1_13*nu2)  # b18
-    a0_2 = _c1_16*(-L11*X2 + L11*a_star*nu6 - L21*_c1_12 + X2*shift_T - _c1_13*shift_T)  # b22.3
-    _c1_17 = L11**(-1.0)
-    D0_1 = _c1_17  # 4.12
-    _c1_18 = (-_c1_14 + _c1_15)**(-1.0)
-    D0_2 = L22*_c1_18  # b20
-    Y1_1 = (1/2)*_c1_1*phi_dmu0 - dpstar  # b21
-    _c1_19 = _c1_1*phi_dmu0
-    Y1_2 = DT_2*Phi_n + (1/2)*_c1_19 - dpstar  # b22.1
-    Y2_2 = Phi_n*a0_2 + (3/20)*_c1_10*_c1_19  # b22.2
-    D_1 = Y1_1*_c1_17  # 4.13
-    D_2 = _c1_18*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
-    _c1_20 = D0_2 + D_2
-    _c1_21 = 1/(D0_2*dpstar)
-    Lambda_2 = _c1_21*(DT_2*dpstar - _c1_20*pstar)  # 8.3
-    Lambda_g_2 = -_c1_20*_c1_21  # 8.3
+    _c1_12 = _c1_7*_c1_9
+    L21 = -_c1_12 + _c1_7 + nu5  # b15
+    L22 = _c1_10 + nu4
+    shift_T = _c1_12 + (1/2)*zeta
+    X2 = (3/5)*_c1_8 + 1  # b17
+    _c1_13 = a_star*nu3
+    _c1_14 = a_star*nu6
+    _c1_15 = L21*nu2
+    _c1_16 = L11*L22
+    _c1_17 = L11*shift_T + L22*shift_T + _c1_15 - _c1_16 - shift_T**2
+    _c1_18 = _c1_17**(-1.0)
+    DT_2 = _c1_18*(L22*_c1_13 + X2*nu2 - _c1_13*shift_T - _c1_14*nu2)  # b18
+    a0_2 = _c1_18*(-L11*X2 + L11*a_star*nu6 - L21*_c1_13 + X2*shift_T - _c1_14*shift_T)  # b22.3
+    _c1_19 = L11**(-1.0)
+    D0_1 = _c1_19  # 4.12
+    _c1_20 = -_c1_15 + _c1_16
+    _c1_21 = _c1_20**(-1.0)
+    D0_2 = L22*_c1_21  # b20
+    Y1_1 = (1/2)*_c1_2*phi_dmu0 - dpstar  # b21
+    _c1_22 = _c1_2*phi_dmu0
+    Y1_2 = DT_2*Phi_n + (1/2)*_c1_22 - dpstar  # b22.1
+    Y2_2 = Phi_n*a0_2 + (3/20)*_c1_11*_c1_22  # b22.2
+    D_1 = Y1_1*_c1_19  # 4.13
+    D_2 = _c1_21*(L22*Y1_2 - L22*c_star*nu3 - Y2_2*nu2 + c_star*nu2*nu6)  # b22
+    detT_1 = L11 - shift_T
+    detT_2 = -_c1_17
+    det0_2 = _c1_20
+    _c1_23 = (1/4)*_c1_1
+    decay_1 = D0_1*_c1_23  # 6.7
+    decay_2 = D0_2*_c1_23  # 6.7
+    _c1_24 = D0_2 + D_2
+    _c1_25 = 1/(D0_2*dpstar)
+    Lambda_2 = _c1_25*(DT_2*dpstar - _c1_24*pstar)  # 8.3
+    Lambda_g_2 = -_c1_24*_c1_25  # 8.3
     _out = {
         'theta': theta,
         'tau0': 1,
@@ -174,6 +191,14 @@ def evaluate(alpha, phi, tex):
         'DU_1': 0,
         'DU_2': 0,
         'relax_ratio': relax_ratio,
+        'Phi': Phi_n,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': pstar,
+        'xi': dpstar,
         'Lambda_1': 0,
         'Lambda_g_1': 0,
         'Lambda_2': Lambda_2,
@@ -285,6 +310,46 @@ def DU_2(alpha, phi, tex):
 def relax_ratio(alpha, phi, tex):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(alpha, phi, tex)['relax_ratio']
+
+
+def Phi(alpha, phi, tex):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['Phi']
+
+
+def detT_1(alpha, phi, tex):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['detT_1']
+
+
+def detT_2(alpha, phi, tex):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['detT_2']
+
+
+def det0_2(alpha, phi, tex):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['det0_2']
+
+
+def decay_1(alpha, phi, tex):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['decay_1']
+
+
+def decay_2(alpha, phi, tex):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['decay_2']
+
+
+def pstar(alpha, phi, tex):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['pstar']
+
+
+def xi(alpha, phi, tex):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(alpha, phi, tex)['xi']
 
 
 def Lambda_1(alpha, phi, tex):

@@ -76,7 +76,6 @@ def evaluate(mu, omega, phi, tex):
     R = (1/2)*(_c0_9*(-3*numpy.sqrt(phi) - 2) - 20*phi)/_c0_2  # 2.10
     _c0_10 = omega*phi
     R0 = R + (1/500)*(R - 1)*(omega - 1)*(_c0_10*(5669*_c0_5 - 4548*phi + 1330) + 500)  # 2.21
-    lambda_ = (1/12)*numpy.sqrt(2)*numpy.pi*R/(phi*numpy.sqrt(tex))  # 2.20
     _c0_11 = phi - 2
     _c0_12 = 2*phi
     _c0_13 = _c0_11*_c0_12
@@ -90,6 +89,7 @@ def evaluate(mu, omega, phi, tex):
     _c0_19 = 3*_c0_6
     _c0_20 = 3*_c0_5
     phi_dmu0 = phi*(-6*_c0_10 + _c0_14*_c0_6 - _c0_14 + _c0_15*_c0_18 - 2*_c0_16*_c0_18 + _c0_16*_c0_19 - _c0_16 + _c0_17*_c0_5 + _c0_17 + _c0_18*_c0_20 + _c0_18 + _c0_19 + _c0_20 - 9*_c0_7 + 1)/(-_c0_15 - 4*_c0_16 + 6*_c0_5 + phi**4 + 1)  # 5.3
+    lambda_ = (1/12)*numpy.sqrt(2)*numpy.pi*R/(phi*numpy.sqrt(tex))  # 2.20
     shift_T = 2*lambda_
     _out = {
         'D0_1_lorentz': R*mu/(R0*lambda_*omega),

@@ -42,6 +42,12 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
 """
 
 import numpy
@@ -49,8 +55,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_d2'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio')
-OPERATION_COUNT = 688  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar')
+OPERATION_COUNT = 711  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -113,11 +119,11 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
         _r2_12 = numpy.sqrt(tau0)
         return 2*_r2_0*lam0*(tau0 - 1/theta) - _r2_10*_r2_6, -M*_r2_1*_r2_10*_r2_2*_r2_3*chi0*(-M*_r2_11 - _r2_11*_r2_4) + 2*_r2_0*lam0 - 3/2*_r2_12*_r2_6*_r2_8*_r2_9 + (1/2)*_r2_6*_r2_7/(_r2_12*_r2_9)
     tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
-    _c2_0 = tau0**(-1.0)
-    beta = _c2_0*mu  # 2.28
-    _c2_1 = numpy.sqrt(theta)
-    _c2_2 = _c2_1**(-1.0)
-    gamma0 = _c2_2*lam0
+    _c2_0 = numpy.sqrt(theta)
+    _c2_1 = _c2_0**(-1.0)
+    gamma0 = _c2_1*lam0
+    _c2_2 = tau0**(-1.0)
+    beta = _c2_2*mu  # 2.28
     _c2_3 = M*beta
     _c2_4 = M*alpha0
     _c2_5 = _c2_4*beta
@@ -174,32 +180,42 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
     _c2_48 = 2*lam0
     Delta_theta0 = -theta**3*(-_c2_45*lam + 3*lam*tau0 + lam0*tau0*theta - 3*lam0)/(-_c2_46*_c2_48 - _c2_46*lam + _c2_47*beta_dzeta0 - _c2_47*zeta0 + 3*lam*theta**4)  # d4
     relax_A = lam*(theta - 3)/theta**(3/2)
-    relax_C = _c2_2*(_c2_1*beta_dzeta0 - _c2_1*zeta0 - _c2_48)
+    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_48)
     relax_ratio = relax_C/relax_A
-    _c2_49 = alpha + 1
-    nu_kappa = numpy.sqrt(2)*_c2_21*_c2_49*chi*(19/8 - 15/8*alpha)  # a7
-    a_star = ((3/8)*_c2_49**2*chi*phi*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
+    _c2_49 = numpy.sqrt(2)
+    _c2_50 = alpha + 1
+    nu_kappa = _c2_21*_c2_49*_c2_50*chi*(19/8 - 15/8*alpha)  # a7
+    a_star = ((3/8)*_c2_50**2*chi*phi*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
     L11 = gamma0 + nu1
-    _c2_50 = tau0**2
-    L12 = _c2_50*nu2
-    _c2_51 = M0**(-2.0)
-    _c2_52 = 2/theta
-    L21 = _c2_0*_c2_24*_c2_29*_c2_51*_c2_52*gamma0*(_c2_45 - 1) + nu5/_c2_50  # b15
+    _c2_51 = tau0**2
+    L12 = _c2_51*nu2
+    _c2_52 = M0**(-2.0)
+    _c2_53 = 2/theta
+    L21 = _c2_2*_c2_24*_c2_29*_c2_52*_c2_53*gamma0*(_c2_45 - 1) + nu5/_c2_51  # b15
     L22 = 3*gamma0 + nu4
-    shift_T = _c2_52*gamma + (1/2)*zeta
-    _c2_53 = _c2_12**2*phi
-    _c2_54 = Delta_theta0*_c2_3*theta - M + 1
-    X1 = 2*M0*_c2_14*_c2_53 - mu*pstar + _c2_54/(M*beta)  # b16
-    X2 = (3/2)*M**3*_c2_13**2*_c2_25*_c2_29*_c2_53*chi0*(2*M + 2*_c2_3 + 2*_c2_4 + 2*_c2_5 - 3) + _c2_3*_c2_51*_c2_54  # b17
-    DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c2_55 = L12*L21
-    DT_2 = (-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_50*a_star*nu3 - X1*shift_T + _c2_50*a_star*nu3*shift_T)/(L11*L22 - L11*shift_T - L22*shift_T - _c2_55 + shift_T**2)  # b18
-    _c2_56 = L11**(-1.0)
-    D0_1 = _c2_56*tau0  # 4.12
-    _c2_57 = (L11*L22 - _c2_55)**(-1.0)
-    D0_2 = L22*_c2_57*tau0  # b20
-    DU_1 = _c2_56*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_57*(-L22*gamma + L22*gamma0)  # b25
+    shift_T = _c2_53*gamma + (1/2)*zeta
+    _c2_54 = _c2_12**2*phi
+    _c2_55 = Delta_theta0*_c2_3*theta - M + 1
+    X1 = 2*M0*_c2_14*_c2_54 - mu*pstar + _c2_55/(M*beta)  # b16
+    X2 = (3/2)*M**3*_c2_13**2*_c2_25*_c2_29*_c2_54*chi0*(2*M + 2*_c2_3 + 2*_c2_4 + 2*_c2_5 - 3) + _c2_3*_c2_52*_c2_55  # b17
+    _c2_56 = L11 - shift_T
+    DT_1 = X1/_c2_56  # 4.11
+    _c2_57 = L12*L21
+    _c2_58 = L11*L22 - L11*shift_T - L22*shift_T - _c2_57 + shift_T**2
+    DT_2 = (-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_51*a_star*nu3 - X1*shift_T + _c2_51*a_star*nu3*shift_T)/_c2_58  # b18
+    _c2_59 = L11**(-1.0)
+    D0_1 = _c2_59*tau0  # 4.12
+    _c2_60 = L11*L22 - _c2_57
+    _c2_61 = _c2_60**(-1.0)
+    D0_2 = L22*_c2_61*tau0  # b20
+    DU_1 = _c2_59*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_61*(-L22*gamma + L22*gamma0)  # b25
+    detT_1 = _c2_56
+    detT_2 = _c2_58
+    det0_2 = _c2_60
+    _c2_62 = (1/4)*_c2_49/mu
+    decay_1 = D0_1*_c2_62  # 6.7
+    decay_2 = D0_2*_c2_62  # 6.7
     _out = {
         'theta': theta,
         'tau0': tau0,
@@ -220,6 +236,12 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
         'DU_1': DU_1,
         'DU_2': DU_2,
         'relax_ratio': relax_ratio,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': pstar,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
@@ -317,3 +339,33 @@ def DU_2(mu, omega, alpha, alpha0, phi, lam, lam0):
 def relax_ratio(mu, omega, alpha, alpha0, phi, lam, lam0):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['relax_ratio']
+
+
+def detT_1(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['detT_1']
+
+
+def detT_2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['detT_2']
+
+
+def det0_2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['det0_2']
+
+
+def decay_1(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['decay_1']
+
+
+def decay_2(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['decay_2']
+
+
+def pstar(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['pstar']

@@ -45,6 +45,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -56,8 +64,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 1187  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 1210  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -116,27 +124,27 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
     _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*phi**3 + (133/50)*phi) + 1)
     R0 = R + _c0_22*_c0_24  # 2.21
     phi_dR0 = _c0_22*_c0_23*omega*phi*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + phi_dR*(_c0_24 + 1)
-    _c0_25 = numpy.sqrt(2)
-    lambda_ = (1/12)*numpy.pi*R*_c0_25/(phi*numpy.sqrt(tex))  # 2.20
-    _c0_26 = R**(-1.0)
-    lambda0 = R0*_c0_26*lambda_*omega/mu  # 3.10b
     phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_7*phi
-    _c0_27 = 6*phi
-    _c0_28 = _c0_5*phi
-    _c0_29 = _c0_3**(-4.0)
-    phi_dlnchi0 = phi*(_c0_12*_c0_27*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_28 + 6*_c0_18*_c0_29 + _c0_9)/chi0
-    phi_dlnR = _c0_26*phi_dR
-    phi_dlnlam = _c0_26*phi_dR - 1
+    _c0_25 = 6*phi
+    _c0_26 = _c0_5*phi
+    _c0_27 = _c0_3**(-4.0)
+    phi_dlnchi0 = phi*(_c0_12*_c0_25*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_26 + 6*_c0_18*_c0_27 + _c0_9)/chi0
+    _c0_28 = alpha + 1
+    _c0_29 = 2*_c0_28*_c0_6
+    _c0_30 = _c0_29*phi + 1
+    pstar = _c0_30  # 3.15
+    dpstar = _c0_30 + phi*(_c0_2*_c0_25*_c0_27*_c0_28 - _c0_26*_c0_28 + _c0_29)
+    _c0_31 = 2 - phi
+    _c0_32 = 3*_c0_15 - _c0_25 + 1
+    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
+    _c0_33 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_33/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_34 = R**(-1.0)
+    lambda0 = R0*_c0_34*lambda_*omega/mu  # 3.10b
+    phi_dlnR = _c0_34*phi_dR
+    phi_dlnlam = _c0_34*phi_dR - 1
     phi_dlnlam0 = -1 + phi_dR0/R0
-    _c0_30 = alpha + 1
-    _c0_31 = 2*_c0_30*_c0_6
-    _c0_32 = _c0_31*phi + 1
-    pstar = _c0_32  # 3.15
-    dpstar = _c0_32 + phi*(_c0_2*_c0_27*_c0_29*_c0_30 - _c0_28*_c0_30 + _c0_31)
-    _c0_33 = 2 - phi
-    _c0_34 = 3*_c0_15 - _c0_27 + 1
-    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_33*_c0_5*phi + _c0_33*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_28*(_c0_27 - 6) + 3*_c0_29*_c0_34*phi + _c0_34*_c0_5 - 2*_c0_7))  # 5.3
-    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_25*chi*(1 - alpha**2)  # 2.17
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_33*chi*(1 - alpha**2)  # 2.17
     eps = (1/2)*zeta/lambda_  # 2.20.1
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
@@ -163,11 +171,11 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
         _r2_13 = numpy.sqrt(tau0)
         return 2*_r2_0*lambda0*(tau0 - 1/theta) - _r2_10*_r2_11, -M*_r2_11*_r2_2*_r2_4*_r2_5*_r2_6*_r2_7*chi0*(-M*_r2_12 - _r2_12*_r2_8) + 2*_r2_0*lambda0 + (2/3)*_r2_1*_r2_9/(_r2_13*_r2_4) - 2*_r2_10*_r2_13
     tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
-    _c2_0 = tau0**(-1.0)
-    beta = _c2_0*mu  # 2.28
-    _c2_1 = numpy.sqrt(theta)
-    _c2_2 = _c2_1**(-1.0)
-    gamma0 = _c2_2*lambda0
+    _c2_0 = numpy.sqrt(theta)
+    _c2_1 = _c2_0**(-1.0)
+    gamma0 = _c2_1*lambda0
+    _c2_2 = tau0**(-1.0)
+    beta = _c2_2*mu  # 2.28
     _c2_3 = M*beta
     _c2_4 = M*alpha0
     _c2_5 = _c2_4*beta
@@ -223,7 +231,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
     _c2_47 = theta**4
     Delta_theta0 = -_c2_42*(_c2_43*lambda0 - _c2_43*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_44*_c2_46 - _c2_44*lambda_ + _c2_45*beta_dzeta0 - _c2_45*zeta0 + 3*_c2_47*lambda_)  # d4
     relax_A = lambda_*(theta - 3)/theta**(3/2)
-    relax_C = _c2_2*(_c2_1*beta_dzeta0 - _c2_1*zeta0 - _c2_46)
+    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_46)
     relax_ratio = relax_C/relax_A
     _c2_48 = theta**(7/2)
     _c2_49 = _c2_48*zeta0
@@ -234,57 +242,67 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
     _c2_54 = Delta_theta0*_c2_53
     _c2_55 = _c2_53*tau0
     phi_Delta_phi0 = -(Delta_theta0*_c2_52*theta**(9/2) - _c2_42*_c2_54 + _c2_42*_c2_55 + _c2_46*_c2_51*phi_dlnlam0 + _c2_47*_c2_54 + _c2_48*_c2_52*tau0 - _c2_49*phi_dlnchi0*tau0 - _c2_50*phi_dlnlam0*tau0 - _c2_51*_c2_55)/(_c2_48*beta_dzeta0 - _c2_49 - _c2_50)  # d5
-    _c2_56 = alpha + 1
-    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_11*_c2_56*chi*(49/16 - 33/16*alpha)  # a7
-    _c2_57 = chi*phi
-    a_star = ((3/5)*_c2_56**2*_c2_57*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
-    _c2_58 = theta**(-1.0)
-    Phi_n = -gamma*phi_dlnR*(2*_c2_58 - 2) + zeta*(phi_dlnchi + 1)
-    c_star = (Phi_n*a_star + (6/5)*_c2_56*_c2_57*alpha*(alpha - 1)*((1/2)*phi_dlnchi + 1))/(3*gamma + nu_kappa)  # a6
+    _c2_56 = numpy.sqrt(2)
+    _c2_57 = alpha + 1
+    nu_kappa = (8/15)*_c2_11*_c2_56*_c2_57*chi*(49/16 - 33/16*alpha)  # a7
+    _c2_58 = chi*phi
+    a_star = ((3/5)*_c2_57**2*_c2_58*(2*alpha - 1) + 1)/(gamma + nu_kappa - 3/2*zeta)  # a5
+    _c2_59 = theta**(-1.0)
+    Phi_n = -gamma*phi_dlnR*(2*_c2_59 - 2) + zeta*(phi_dlnchi + 1)
+    c_star = (Phi_n*a_star + (6/5)*_c2_57*_c2_58*alpha*(alpha - 1)*((1/2)*phi_dlnchi + 1))/(3*gamma + nu_kappa)  # a6
     L11 = gamma0 + nu1
-    _c2_59 = tau0**2
-    L12 = _c2_59*nu2
-    _c2_60 = 2*_c2_58
-    _c2_61 = M0**(-2.0)
-    _c2_62 = _c2_22*_c2_26*_c2_61
-    L21 = _c2_0*_c2_60*_c2_62*gamma0*(_c2_43 - 1) + nu5/_c2_59  # b15
+    _c2_60 = tau0**2
+    L12 = _c2_60*nu2
+    _c2_61 = 2*_c2_59
+    _c2_62 = M0**(-2.0)
+    _c2_63 = _c2_22*_c2_26*_c2_62
+    L21 = _c2_2*_c2_61*_c2_63*gamma0*(_c2_43 - 1) + nu5/_c2_60  # b15
     L22 = 3*gamma0 + nu4
-    shift_T = _c2_60*gamma + (1/2)*zeta
-    _c2_63 = M0*_c2_12
-    _c2_64 = _c2_13**3*chi0*phi
-    _c2_65 = beta**(-1.0)
-    _c2_66 = Delta_theta0*_c2_3*theta - M + 1
-    X1 = 4*_c2_63*_c2_64 - mu*pstar + _c2_65*_c2_66/M  # b16
-    X2 = (12/5)*M**3*_c2_12**2*_c2_21*_c2_26*_c2_64*(2*M + 2*_c2_3 + 2*_c2_4 + 2*_c2_5 - 3) + _c2_3*_c2_61*_c2_66  # b17
-    DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c2_67 = L12*L21
-    _c2_68 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_67 + shift_T**2)**(-1.0)
-    _c2_69 = _c2_59*nu3
-    _c2_70 = _c2_69*a_star
-    DT_2 = _c2_68*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_70 - X1*shift_T + _c2_59*a_star*nu3*shift_T)  # b18
-    _c2_71 = a_star*nu6
-    a0_2 = _c2_68*(L11*X2 - L11*_c2_71 - L21*X1 + L21*_c2_70 - X2*shift_T + _c2_71*shift_T)  # b22.3
-    _c2_72 = L11**(-1.0)
-    D0_1 = _c2_72*tau0  # 4.12
-    _c2_73 = (L11*L22 - _c2_67)**(-1.0)
-    D0_2 = L22*_c2_73*tau0  # b20
-    DU_1 = _c2_72*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_73*(-L22*gamma + L22*gamma0)  # b25
-    _c2_74 = (1/2)*_c2_63*_c2_65*_c2_9*phi_dmu0 - dpstar*mu + phi_Delta_phi0
-    Y1_1 = DT_1*Phi_n + _c2_74  # b21
-    Y1_2 = DT_2*Phi_n + _c2_74  # b22.1
-    Y2_2 = Phi_n*a0_2 + (3/10)*_c2_12*_c2_32*_c2_41*_c2_8*phi_dmu0 + _c2_62*phi_Delta_phi0  # b22.2
-    D_1 = Y1_1*_c2_72  # 4.13
-    D_2 = _c2_73*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_69*c_star)  # b22
-    _c2_75 = D0_1 + D_1
-    _c2_76 = dpstar**(-1.0)
-    _c2_77 = _c2_76/D0_1
-    Lambda_1 = _c2_77*(DT_1*dpstar - _c2_75*pstar)  # 8.3
-    Lambda_g_1 = -_c2_75*_c2_77  # 8.3
-    _c2_78 = D0_2 + D_2
-    _c2_79 = _c2_76/D0_2
-    Lambda_2 = _c2_79*(DT_2*dpstar - _c2_78*pstar)  # 8.3
-    Lambda_g_2 = -_c2_78*_c2_79  # 8.3
+    shift_T = _c2_61*gamma + (1/2)*zeta
+    _c2_64 = M0*_c2_12
+    _c2_65 = _c2_13**3*chi0*phi
+    _c2_66 = beta**(-1.0)
+    _c2_67 = Delta_theta0*_c2_3*theta - M + 1
+    X1 = 4*_c2_64*_c2_65 - mu*pstar + _c2_66*_c2_67/M  # b16
+    X2 = (12/5)*M**3*_c2_12**2*_c2_21*_c2_26*_c2_65*(2*M + 2*_c2_3 + 2*_c2_4 + 2*_c2_5 - 3) + _c2_3*_c2_62*_c2_67  # b17
+    _c2_68 = L11 - shift_T
+    DT_1 = X1/_c2_68  # 4.11
+    _c2_69 = L12*L21
+    _c2_70 = L11*L22 - L11*shift_T - L22*shift_T - _c2_69 + shift_T**2
+    _c2_71 = _c2_70**(-1.0)
+    _c2_72 = _c2_60*nu3
+    _c2_73 = _c2_72*a_star
+    DT_2 = _c2_71*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_73 - X1*shift_T + _c2_60*a_star*nu3*shift_T)  # b18
+    _c2_74 = a_star*nu6
+    a0_2 = _c2_71*(L11*X2 - L11*_c2_74 - L21*X1 + L21*_c2_73 - X2*shift_T + _c2_74*shift_T)  # b22.3
+    _c2_75 = L11**(-1.0)
+    D0_1 = _c2_75*tau0  # 4.12
+    _c2_76 = L11*L22 - _c2_69
+    _c2_77 = _c2_76**(-1.0)
+    D0_2 = L22*_c2_77*tau0  # b20
+    DU_1 = _c2_75*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_77*(-L22*gamma + L22*gamma0)  # b25
+    _c2_78 = (1/2)*_c2_64*_c2_66*_c2_9*phi_dmu0 - dpstar*mu + phi_Delta_phi0
+    Y1_1 = DT_1*Phi_n + _c2_78  # b21
+    Y1_2 = DT_2*Phi_n + _c2_78  # b22.1
+    Y2_2 = Phi_n*a0_2 + (3/10)*_c2_12*_c2_32*_c2_41*_c2_8*phi_dmu0 + _c2_63*phi_Delta_phi0  # b22.2
+    D_1 = Y1_1*_c2_75  # 4.13
+    D_2 = _c2_77*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_72*c_star)  # b22
+    detT_1 = _c2_68
+    detT_2 = _c2_70
+    det0_2 = _c2_76
+    _c2_79 = (1/4)*_c2_56/mu
+    decay_1 = D0_1*_c2_79  # 6.7
+    decay_2 = D0_2*_c2_79  # 6.7
+    _c2_80 = D0_1 + D_1
+    _c2_81 = dpstar**(-1.0)
+    _c2_82 = _c2_81/D0_1
+    Lambda_1 = _c2_82*(DT_1*dpstar - _c2_80*pstar)  # 8.3
+    Lambda_g_1 = -_c2_80*_c2_82  # 8.3
+    _c2_83 = D0_2 + D_2
+    _c2_84 = _c2_81/D0_2
+    Lambda_2 = _c2_84*(DT_2*dpstar - _c2_83*pstar)  # 8.3
+    Lambda_g_2 = -_c2_83*_c2_84  # 8.3
     _out = {
         'theta': theta,
         'tau0': tau0,
@@ -307,6 +325,14 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex):
         'DU_1': DU_1,
         'DU_2': DU_2,
         'relax_ratio': relax_ratio,
+        'Phi': Phi_n,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': pstar,
+        'xi': dpstar,
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
@@ -418,6 +444,46 @@ def DU_2(mu, omega, alpha, alpha0, phi, tex):
 def relax_ratio(mu, omega, alpha, alpha0, phi, tex):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, alpha, alpha0, phi, tex)['relax_ratio']
+
+
+def Phi(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Phi']
+
+
+def detT_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['detT_1']
+
+
+def detT_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['detT_2']
+
+
+def det0_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['det0_2']
+
+
+def decay_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['decay_1']
+
+
+def decay_2(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['decay_2']
+
+
+def pstar(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['pstar']
+
+
+def xi(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['xi']
 
 
 def Lambda_1(mu, omega, alpha, alpha0, phi, tex):

@@ -42,6 +42,14 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 * ``DU_1``
 * ``DU_2``
 * ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``detT_2``
+* ``det0_2``
+* ``decay_1``
+* ``decay_2``
+* ``pstar``
+* ``xi``
 * ``Lambda_1``
 * ``Lambda_g_1``
 * ``Lambda_2``
@@ -53,8 +61,8 @@ import numpy
 from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dilute_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 738  # SymPy count_ops of the emitted steps
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
+OPERATION_COUNT = 761  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -109,11 +117,11 @@ def evaluate(mu, omega, alpha, alpha0, lam):
         _r2_13 = numpy.sqrt(tau0)
         return 2*_r2_0*lambda0*(tau0 - 1/theta) - _r2_10*_r2_11, -M*_r2_11*_r2_2*_r2_4*_r2_5*_r2_6*_r2_7*(-M*_r2_12 - _r2_12*_r2_8) + 2*_r2_0*lambda0 + (2/3)*_r2_1*_r2_9/(_r2_13*_r2_4) - 2*_r2_10*_r2_13
     tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
-    _c2_0 = tau0**(-1.0)
-    beta = _c2_0*mu  # 2.28
-    _c2_1 = numpy.sqrt(theta)
-    _c2_2 = _c2_1**(-1.0)
-    gamma0 = _c2_2*lambda0
+    _c2_0 = numpy.sqrt(theta)
+    _c2_1 = _c2_0**(-1.0)
+    gamma0 = _c2_1*lambda0
+    _c2_2 = tau0**(-1.0)
+    beta = _c2_2*mu  # 2.28
     _c2_3 = M*beta
     _c2_4 = M*alpha0
     _c2_5 = _c2_4*beta
@@ -165,55 +173,65 @@ def evaluate(mu, omega, alpha, alpha0, lam):
     _c2_43 = 2*lambda0
     Delta_theta0 = -_c2_38*(-_c2_39*lam + 3*lam*tau0 + lambda0*tau0*theta - 3*lambda0)/(-_c2_40*_c2_43 - _c2_40*lam + _c2_41*beta_dzeta0 - _c2_41*zeta0 + 3*_c2_42*lam)  # d4
     relax_A = lam*(theta - 3)/theta**(3/2)
-    relax_C = _c2_2*(_c2_1*beta_dzeta0 - _c2_1*zeta0 - _c2_43)
+    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_43)
     relax_ratio = relax_C/relax_A
     _c2_44 = theta**(7/2)
     _c2_45 = theta**2
     _c2_46 = 2*lam
     phi_Delta_phi0 = -(2*Delta_theta0*_c2_38*lam - Delta_theta0*_c2_42*_c2_46 - _c2_38*_c2_46*tau0 + 2*_c2_38*lambda0*tau0 - _c2_43*_c2_45 + 2*_c2_45*lam*tau0)/(-_c2_38*_c2_43 + _c2_44*beta_dzeta0 - _c2_44*zeta0)  # d5
-    nu_kappa = (8/15)*numpy.sqrt(2)*_c2_11*(49/16 - 33/16*alpha)*(alpha + 1)  # a7
+    _c2_47 = numpy.sqrt(2)
+    nu_kappa = (8/15)*_c2_11*_c2_47*(49/16 - 33/16*alpha)*(alpha + 1)  # a7
     a_star = (gamma + nu_kappa - 3/2*zeta)**(-1.0)  # a5
     c_star = a_star*zeta/(3*gamma + nu_kappa)  # a6
     L11 = gamma0 + nu1
-    _c2_47 = tau0**2
-    L12 = _c2_47*nu2
-    _c2_48 = 2/theta
-    _c2_49 = M0**(-2.0)
-    _c2_50 = _c2_20*_c2_24*_c2_49
-    L21 = _c2_0*_c2_48*_c2_50*gamma0*(_c2_39 - 1) + nu5/_c2_47  # b15
+    _c2_48 = tau0**2
+    L12 = _c2_48*nu2
+    _c2_49 = 2/theta
+    _c2_50 = M0**(-2.0)
+    _c2_51 = _c2_20*_c2_24*_c2_50
+    L21 = _c2_2*_c2_49*_c2_51*gamma0*(_c2_39 - 1) + nu5/_c2_48  # b15
     L22 = 3*gamma0 + nu4
-    shift_T = _c2_48*gamma + (1/2)*zeta
-    _c2_51 = Delta_theta0*_c2_3*theta - M + 1
-    X1 = -mu + _c2_51/(M*beta)  # b16
-    X2 = _c2_3*_c2_49*_c2_51  # b17
-    DT_1 = X1/(L11 - shift_T)  # 4.11
-    _c2_52 = L12*L21
-    _c2_53 = (L11*L22 - L11*shift_T - L22*shift_T - _c2_52 + shift_T**2)**(-1.0)
-    _c2_54 = _c2_47*nu3
-    _c2_55 = _c2_54*a_star
-    DT_2 = _c2_53*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_55 - X1*shift_T + _c2_47*a_star*nu3*shift_T)  # b18
-    _c2_56 = a_star*nu6
-    a0_2 = _c2_53*(L11*X2 - L11*_c2_56 - L21*X1 + L21*_c2_55 - X2*shift_T + _c2_56*shift_T)  # b22.3
-    _c2_57 = L11**(-1.0)
-    D0_1 = _c2_57*tau0  # 4.12
-    _c2_58 = (L11*L22 - _c2_52)**(-1.0)
-    D0_2 = L22*_c2_58*tau0  # b20
-    DU_1 = _c2_57*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_58*(-L22*gamma + L22*gamma0)  # b25
-    _c2_59 = -mu + phi_Delta_phi0
-    Y1_1 = DT_1*zeta + _c2_59  # b21
-    Y1_2 = DT_2*zeta + _c2_59  # b22.1
-    Y2_2 = _c2_50*phi_Delta_phi0 + a0_2*zeta  # b22.2
-    D_1 = Y1_1*_c2_57  # 4.13
-    D_2 = _c2_58*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_54*c_star)  # b22
-    _c2_60 = D0_1**(-1.0)
-    _c2_61 = D0_1 + D_1
-    Lambda_1 = _c2_60*(DT_1 - _c2_61)  # 8.3
-    Lambda_g_1 = -_c2_60*_c2_61  # 8.3
-    _c2_62 = D0_2**(-1.0)
-    _c2_63 = D0_2 + D_2
-    Lambda_2 = _c2_62*(DT_2 - _c2_63)  # 8.3
-    Lambda_g_2 = -_c2_62*_c2_63  # 8.3
+    shift_T = _c2_49*gamma + (1/2)*zeta
+    _c2_52 = Delta_theta0*_c2_3*theta - M + 1
+    X1 = -mu + _c2_52/(M*beta)  # b16
+    X2 = _c2_3*_c2_50*_c2_52  # b17
+    _c2_53 = L11 - shift_T
+    DT_1 = X1/_c2_53  # 4.11
+    _c2_54 = L12*L21
+    _c2_55 = L11*L22 - L11*shift_T - L22*shift_T - _c2_54 + shift_T**2
+    _c2_56 = _c2_55**(-1.0)
+    _c2_57 = _c2_48*nu3
+    _c2_58 = _c2_57*a_star
+    DT_2 = _c2_56*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_58 - X1*shift_T + _c2_48*a_star*nu3*shift_T)  # b18
+    _c2_59 = a_star*nu6
+    a0_2 = _c2_56*(L11*X2 - L11*_c2_59 - L21*X1 + L21*_c2_58 - X2*shift_T + _c2_59*shift_T)  # b22.3
+    _c2_60 = L11**(-1.0)
+    D0_1 = _c2_60*tau0  # 4.12
+    _c2_61 = L11*L22 - _c2_54
+    _c2_62 = _c2_61**(-1.0)
+    D0_2 = L22*_c2_62*tau0  # b20
+    DU_1 = _c2_60*(-gamma + gamma0)  # 4.14
+    DU_2 = _c2_62*(-L22*gamma + L22*gamma0)  # b25
+    _c2_63 = -mu + phi_Delta_phi0
+    Y1_1 = DT_1*zeta + _c2_63  # b21
+    Y1_2 = DT_2*zeta + _c2_63  # b22.1
+    Y2_2 = _c2_51*phi_Delta_phi0 + a0_2*zeta  # b22.2
+    D_1 = Y1_1*_c2_60  # 4.13
+    D_2 = _c2_62*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_57*c_star)  # b22
+    detT_1 = _c2_53
+    detT_2 = _c2_55
+    det0_2 = _c2_61
+    _c2_64 = (1/4)*_c2_47/mu
+    decay_1 = D0_1*_c2_64  # 6.7
+    decay_2 = D0_2*_c2_64  # 6.7
+    _c2_65 = D0_1**(-1.0)
+    _c2_66 = D0_1 + D_1
+    Lambda_1 = _c2_65*(DT_1 - _c2_66)  # 8.3
+    Lambda_g_1 = -_c2_65*_c2_66  # 8.3
+    _c2_67 = D0_2**(-1.0)
+    _c2_68 = D0_2 + D_2
+    Lambda_2 = _c2_67*(DT_2 - _c2_68)  # 8.3
+    Lambda_g_2 = -_c2_67*_c2_68  # 8.3
     _out = {
         'theta': theta,
         'tau0': tau0,
@@ -236,6 +254,14 @@ def evaluate(mu, omega, alpha, alpha0, lam):
         'DU_1': DU_1,
         'DU_2': DU_2,
         'relax_ratio': relax_ratio,
+        'Phi': zeta,
+        'detT_1': detT_1,
+        'detT_2': detT_2,
+        'det0_2': det0_2,
+        'decay_1': decay_1,
+        'decay_2': decay_2,
+        'pstar': 1,
+        'xi': 1,
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
@@ -347,6 +373,46 @@ def DU_2(mu, omega, alpha, alpha0, lam):
 def relax_ratio(mu, omega, alpha, alpha0, lam):
     """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
     return evaluate(mu, omega, alpha, alpha0, lam)['relax_ratio']
+
+
+def Phi(mu, omega, alpha, alpha0, lam):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['Phi']
+
+
+def detT_1(mu, omega, alpha, alpha0, lam):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['detT_1']
+
+
+def detT_2(mu, omega, alpha, alpha0, lam):
+    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['detT_2']
+
+
+def det0_2(mu, omega, alpha, alpha0, lam):
+    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['det0_2']
+
+
+def decay_1(mu, omega, alpha, alpha0, lam):
+    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['decay_1']
+
+
+def decay_2(mu, omega, alpha, alpha0, lam):
+    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['decay_2']
+
+
+def pstar(mu, omega, alpha, alpha0, lam):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['pstar']
+
+
+def xi(mu, omega, alpha, alpha0, lam):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, lam)['xi']
 
 
 def Lambda_1(mu, omega, alpha, alpha0, lam):

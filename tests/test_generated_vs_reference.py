@@ -14,7 +14,7 @@ from sonine_gen import reference as ref_mod
 from sonine_gen.generated import tracer_d3, tracer_dilute_d3
 
 from _tolerance import error
-from conftest import KEYS
+from conftest import EXTRA_KEYS, KEYS
 
 TOL = 1e-11
 
@@ -92,5 +92,5 @@ def test_dilute_scene_against_reference():
 def test_public_evaluate_runs_the_generated_module(box_points):
     sub = {k: v[:50] for k, v in box_points.items()}
     a, b = sonine_gen.evaluate(**sub), tracer_d3.evaluate(**sub)
-    extra = {"relax_ratio", "Lambda_1", "Lambda_2", "Lambda_g_1", "Lambda_g_2"}  # checked in test_resonance
-    assert set(a) == set(KEYS) | extra and all(np.array_equal(a[k], b[k]) for k in a)
+    # further keys, checked against the reference in test_resonance and test_segregation
+    assert set(a) == set(KEYS) | set(EXTRA_KEYS) and all(np.array_equal(a[k], b[k]) for k in a)

@@ -12,6 +12,7 @@ from .generated import tracer_d3 as _general
 from .generated import tracer_d2 as _disks
 from .generated import tracer_dilute_d3 as _dilute
 from .resonance import mask_affected, validity
+from .segregate import marginal_curve, segregation
 
 __version__ = "0.1.0"
 OUTPUT_KEYS = _general.OUTPUT_KEYS
@@ -74,4 +75,14 @@ def evaluate_disks(mu, omega, alpha, alpha0, phi, lam, lam0):
     return _disks.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, lam=lam, lam0=lam0)
 
 
-__all__ = ["evaluate", "evaluate_dilute", "evaluate_disks", "validity", "mask_affected", "OUTPUT_KEYS", "__version__"]
+def evaluate_dry(mu, omega, alpha, alpha0, phi):
+    """The dry granular mixture (no gas phase; homogeneous cooling state), first Sonine:
+    ``tau0, zeta, zeta0, nu1, D0_1, D_1, DT_1, Phi, detT_1, pstar, xi, Lambda_1, Lambda_g_1``
+    (:mod:`sonine_gen.generated.tracer_dry_d3`, docs/dry_reference.md)."""
+    from .generated import tracer_dry_d3
+
+    return tracer_dry_d3.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+
+
+__all__ = ["evaluate", "evaluate_dilute", "evaluate_disks", "evaluate_dry", "validity", "mask_affected",
+           "segregation", "marginal_curve", "OUTPUT_KEYS", "__version__"]

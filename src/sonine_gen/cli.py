@@ -1,9 +1,14 @@
-"""Command line: ``sonine-gen eval`` (also ``python -m sonine_gen eval``).
+"""Command line (also ``python -m sonine_gen ...``):
 
-Prints the outputs of the general scene (or, with ``--lam``, of the dilute scene) at one
-parameter point as a table, or as one JSON object with ``--json``.  Defaults are the
-system of the paper's Figs. 1-4 (mu = 4, omega = 2, phi = 0.1, T_ex* = 0.1) at
-alpha = alpha0 = 0.8.
+* ``sonine-gen eval``: the outputs of the general scene (or, with ``--lam``, of the dilute
+  scene) at one parameter point as a table, or as one JSON object with ``--json``;
+* ``sonine-gen segregation``: the segregation factor Lambda (8.3) at one point and g*,
+  first and second Sonine, with the BNE/RBNE regime (``--dry``: no gas phase);
+* ``sonine-gen phase-diagram``: the marginal curve Lambda = 0 in the (sigma0/sigma, m0/m)
+  plane as CSV (zeros by branch, and the poles that are not marginal points) and a figure.
+
+Defaults are the system of the paper's Figs. 1-4 (mu = 4, omega = 2, phi = 0.1,
+T_ex* = 0.1) at alpha = alpha0 = 0.8.
 """
 
 from __future__ import annotations
@@ -35,6 +40,13 @@ DESCRIPTIONS = {
     "Lambda_2": "Lambda segregation factor (8.3) at g* = 0, 2nd Sonine",
     "Lambda_g_1": "dLambda/dg* (8.3), 1st Sonine",
     "Lambda_g_2": "dLambda/dg* (8.3), 2nd Sonine",
+    "detT_1": "nu1*+gamma0*-2gamma*/theta-zeta*/2, D^T* 1st-Sonine rate (<= 0: D^T* in doubt)",
+    "detT_2": "determinant of the 2x2 D^T* system (b15)",
+    "det0_2": "determinant of the 2x2 D0*, D*, D_U* system (b18.1)",
+    "decay_1": "tracer-mode decay rate per k^2 (6.7), 1st Sonine",
+    "decay_2": "tracer-mode decay rate per k^2 (6.7), 2nd Sonine",
+    "pstar": "p* reduced pressure (3.15)",
+    "xi": "xi = p* + phi dp*/dphi (Sec. VIII)",
 }
 
 
@@ -49,13 +61,85 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--order", type=int, default=2,
                    help="Sonine order N (default 2); N > 2 adds D0_3..D0_N, DU_3..DU_N (general scene)")
     e.add_argument("--json", action="store_true", help="print one JSON object")
+
+    s = sub.add_parser("segregation", help="segregation factor Lambda (8.3) and BNE/RBNE at one point")
+    for k, v in DEFAULTS.items():
+        s.add_argument(f"--{k}", type=float, default=v, help=f"(default {v})")
+    s.add_argument("--g", type=float, default=0.0,
+                   help="g* of 8.2 (negative: gravity parallel to the thermal gradient; --g=-inf: gravity only)")
+    s.add_argument("--dry", action="store_true", help="dry granular mixture (no gas phase, first Sonine)")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+
+    pd = sub.add_parser("phase-diagram", help="marginal curve Lambda = 0 in the (sigma0/sigma, m0/m) plane")
+    for k in ("alpha", "alpha0", "phi", "tex"):
+        pd.add_argument(f"--{k}", type=float, default=DEFAULTS[k], help=f"(default {DEFAULTS[k]})")
+    pd.add_argument("--g", type=float, default=0.0, help="g* of 8.2 (--g=-inf: gravity only)")
+    pd.add_argument("--order", type=int, default=1, choices=(1, 2), help="Sonine order (default 1, as the paper)")
+    pd.add_argument("--dry", action="store_true", help="dry granular mixture (no gas phase, first Sonine)")
+    pd.add_argument("--omega-range", type=float, nargs=2, default=(0.3, 4.0), metavar=("LO", "HI"))
+    pd.add_argument("--mu-range", type=float, nargs=2, default=(0.05, 50.0), metavar=("LO", "HI"))
+    pd.add_argument("--n-omega", type=int, default=75)
+    pd.add_argument("--csv", default="marginal_curve.csv", help="output CSV (default marginal_curve.csv)")
+    pd.add_argument("--figure", default="marginal_curve.png", help="output figure, '' for none")
     return p
+
+
+def _segregation(args) -> int:
+    from .segregate import segregation
+
+    params = {k: getattr(args, k) for k in DEFAULTS}
+    ref = "dry" if args.dry else "suspension"
+    res = segregation(**params, g=args.g, reference=ref)
+    values = {k: (v.item() if hasattr(v, "item") else v) for k, v in res.items()}
+    if not args.dry and not bool(res["valid"]):
+        from .resonance import warnings
+
+        for msg in warnings({"relax_ratio": res["relax_ratio"], "detT_1": res["detT_1"]}):
+            print(f"sonine-gen: warning: {msg}", file=sys.stderr)
+    if args.json:
+        print(json.dumps(values))
+        return 0
+    print(f"segregation ({ref}): " + ", ".join(f"{k}={v:g}" for k, v in params.items() if not (args.dry and k == "tex"))
+          + f", g*={args.g:g}")
+    for k, v in values.items():
+        print(f"  {k:<12} {v}")
+    return 0
+
+
+def _phase_diagram(args) -> int:
+    import numpy as np
+
+    from .segregate import marginal_curve
+
+    if args.n_omega < 2:
+        raise ValueError(f"--n-omega must be >= 2, got {args.n_omega}")
+    ref = "dry" if args.dry else "suspension"
+    omegas = np.linspace(*args.omega_range, args.n_omega)
+    curve = marginal_curve(omegas, alpha=args.alpha, alpha0=args.alpha0, phi=args.phi,
+                           tex=None if args.dry else args.tex, g=args.g, order=args.order, reference=ref,
+                           mu_range=tuple(args.mu_range))
+    with open(args.csv, "w") as fh:
+        fh.write(curve.csv())
+    print(f"{len(curve.zeros)} marginal points in {len(set(curve.zeros[:, 0]))} branches, "
+          f"{len(curve.poles)} poles -> {args.csv}")
+    if args.figure:
+        from .figures import plot_marginal
+
+        plot_marginal(curve, args.figure)
+        print(f"figure -> {args.figure}")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     import sonine_gen
 
+    if args.command in ("segregation", "phase-diagram"):
+        try:
+            return (_segregation if args.command == "segregation" else _phase_diagram)(args)
+        except ValueError as exc:
+            print(f"sonine-gen: error: {exc}", file=sys.stderr)
+            return 2
     try:
         if args.lam is not None:
             params = {k: getattr(args, k) for k in ("mu", "omega", "alpha", "alpha0")} | {"lam": args.lam}

@@ -259,6 +259,11 @@ def _coefficients(st: _State, th, t0) -> dict:
         s0 = out[f"D0_{n}"] + out[f"D_{n}"]
         out[f"Lambda_{n}"] = (dps_ * out[f"DT_{n}"] - s0 * ps) / (dps_ * out[f"D0_{n}"])
         out[f"Lambda_g_{n}"] = -s0 / (dps_ * out[f"D0_{n}"])
+    # where the Sonine systems fail (stability scan) and the tracer-mode decay rate 6.7
+    out.update(detT_1=LT[0, 0], detT_2=mp.det(LT), det0_2=mp.det(L), Phi=Phi, pstar=ps, xi=dps_,
+               detT_scale=abs(LT[0, 0] * LT[1, 1]) + abs(LT[0, 1] * LT[1, 0]),
+               det0_scale=abs(L[0, 0] * L[1, 1]) + abs(L[0, 1] * L[1, 0]),
+               **{f"decay_{n}": out[f"D0_{n}"] / (2 * mp.sqrt(2) * mu) for n in (1, 2)})
     # relaxation rates of theta and tau0 from the numerical derivatives above
     out.update(relax_ratio=O0_t0 / (th * O_th), relax_A=th * O_th, relax_C=O0_t0)
     out.update(Delta_theta0=Dth, phi_Delta_phi0=phiDph, a_star=a_st, c_star=c_st, X1=X1, X2=X2,
@@ -283,3 +288,45 @@ def relaxation_slope(mu, omega, alpha, alpha0, phi, tex, *, h="1e-20", dps=50):
 
         f0, f1 = F(mp.mpf(0)), F(mp.mpf(1))
         return f0 / (1 - (f1 - f0))  # s = f0 + (f1 - f0) s
+
+
+DRY_KEYS = ("tau0", "zeta", "zeta0", "nu1", "D0_1", "D_1", "DT_1", "Lambda_1", "Lambda_g_1")
+
+
+def reference_dry(mu, omega, alpha, alpha0, phi, *, dps=50, internals=False) -> dict:
+    """The dry granular mixture (no gas phase) in first Sonine (docs/dry_reference.md), at
+    ``dps`` digits: tau0 of the homogeneous cooling state by ``findroot`` on zeta0* = zeta*,
+    phi Delta_phi0 as phi d tau0/d phi of that root by ``mpmath.diff`` (not the implicit
+    function theorem the model uses), the shifts -zeta/2 (every row) and -zeta/2 more (D^T
+    row) of the time derivative of the reference state, and the sources of b16, b21 with
+    Delta_theta0 = 0 and no bath."""
+    with mp.workdps(dps):
+        mu, omega, alpha, alpha0, phi = (mp.mpf(x) for x in (mu, omega, alpha, alpha0, phi))
+        d = D
+        M0 = mu / (1 + mu)
+
+        def tau0_of(p):
+            z = zeta_star(p, alpha)
+            return _bracket_root(lambda t: z - zeta0_star(mu / t, mu, omega, alpha0, chi0(p, omega)),
+                                 mp.mpf("0.5"), mp.mpf(2))  # zeta0* increases with tau0
+
+        t0 = tau0_of(phi)
+        beta, c0 = mu / t0, chi0(phi, omega)
+        zeta = zeta_star(phi, alpha)
+        nu1 = collision_frequencies(beta, t0, mu, omega, alpha0, c0)["nu1"]
+        phiDph = phi_deriv(tau0_of, phi)
+        ps = pstar(phi, alpha)
+        xi = ps + phi_deriv(lambda p: pstar(p, alpha), phi)
+        Phi = zeta * (1 + phi_deriv(lambda p: mp.log(chi(p)), phi))
+        phi_dmu0 = phi_deriv(lambda p: mu0_over_T(p, omega), phi)
+        X1 = t0 - mu * ps + (1 + omega) ** d * M0 * c0 * phi * (1 + alpha0) / 2  # b16, Delta_theta0 = 0
+        DT = X1 / (nu1 - zeta)
+        D0 = t0 / (nu1 - zeta / 2)
+        Y1 = Phi * DT + phiDph - mu * xi + M0 * (1 + alpha0) * (1 + beta) / beta * phi_dmu0 / 2  # b21
+        Dm = Y1 / (nu1 - zeta / 2)
+        out = {"tau0": t0, "zeta": zeta, "zeta0": zeta0_star(beta, mu, omega, alpha0, c0), "nu1": nu1,
+               "D0_1": D0, "D_1": Dm, "DT_1": DT,
+               "Lambda_1": (xi * DT - (D0 + Dm) * ps) / (xi * D0), "Lambda_g_1": -(D0 + Dm) / (xi * D0)}
+        if internals:
+            out.update(phi_Delta_phi0=phiDph, X1=X1, Y1_1=Y1)
+        return out

@@ -7,6 +7,14 @@ relax_ratio = 1, and with it Delta_phi0, X1*, X2*, Y1*, Y2*, hence D^T*, D* and 
 in both Sonine approximations.  For relax_ratio < 1 the tracer temperature relaxes more
 slowly than the grains' and the normal solution's tau0(theta) follows the fast direction:
 its premise (tau0 slaved to theta) is in doubt.  D0* and D_U* do not involve Delta_theta0.
+
+The same premise fails in a second way, for the response to a temperature gradient: the
+first-Sonine D^T* equation (b1, 4.11) has the rate ``detT_1`` = nu1* + gamma0* -
+2 gamma*/theta - zeta*/2, the tracer's velocity relaxation (nu1* + gamma0*) minus the rate
+at which grad ln T relaxes in the homogeneous dynamics (2 gamma*/theta + zeta*/2, from
+d/dt of 2.13).  Where it is negative the temperature gradient relaxes faster than the
+tracer's velocity distribution, the response A0 . grad ln T is not slaved to the gradient,
+and at detT_1 = 0 D^T*[1] has a pole (the "determinant" poles of the marginal-curve tracer).
 """
 
 from __future__ import annotations
@@ -20,16 +28,29 @@ AFFECTED = ("DT_1", "DT_2", "D_1", "D_2", "Lambda_1", "Lambda_2", "Lambda_g_1", 
 
 
 def validity(out: dict, near: float = NEAR_POLE) -> dict[str, np.ndarray]:
-    """Masks from the ``relax_ratio`` of ``out`` (a result of ``sonine_gen.evaluate``):
+    """Masks from the ``relax_ratio`` (and, when present, ``detT_1``, ``nu1``, ``gamma0``) of
+    ``out`` (a result of ``sonine_gen.evaluate``):
 
-    * ``near_pole``: |relax_ratio - 1| < ``near`` (D^T*, D*, Lambda dominated by the pole);
+    * ``near_resonance``: |relax_ratio - 1| < ``near`` (the Delta_theta0 pole dominates);
+    * ``near_determinant``: |detT_1| < ``near`` (nu1* + gamma0*) (the D^T*[1] pole dominates);
+    * ``near_pole``: either of the two;
     * ``slow_tracer``: relax_ratio < 1 (tau0 relaxes more slowly than theta);
-    * ``valid``: neither, and relax_ratio finite.  D0*, D_U* are meaningful everywhere.
+    * ``fast_temperature``: detT_1 <= 0 (grad ln T relaxes faster than the tracer's velocity);
+    * ``valid``: none of these, and relax_ratio finite.  D0*, D_U* are meaningful everywhere.
     """
     r = np.asarray(out["relax_ratio"], dtype=float)
-    near_pole = np.abs(r - 1) < near
+    near_res = np.abs(r - 1) < near
     slow = r < 1
-    return {"near_pole": near_pole, "slow_tracer": slow, "valid": np.isfinite(r) & ~near_pole & ~slow}
+    if "detT_1" in out:
+        det = np.asarray(out["detT_1"], dtype=float)
+        near_det = np.abs(det) < near * (np.asarray(out["nu1"]) + np.asarray(out["gamma0"]))
+        fast_t = det <= 0
+    else:
+        near_det = fast_t = np.zeros(r.shape, dtype=bool)
+    near_pole = near_res | near_det
+    return {"near_resonance": near_res, "near_determinant": near_det, "near_pole": near_pole,
+            "slow_tracer": slow, "fast_temperature": fast_t,
+            "valid": np.isfinite(r) & ~near_pole & ~slow & ~fast_t}
 
 
 def warnings(out: dict, near: float = NEAR_POLE) -> list[str]:
@@ -42,6 +63,10 @@ def warnings(out: dict, near: float = NEAR_POLE) -> list[str]:
     if r < 1:
         msgs.append(f"relax_ratio = {r:.4g} < 1: tau0 relaxes more slowly than theta, the normal "
                     "solution's tau0(theta) is not the slow manifold; D^T*, D*, Lambda are in doubt")
+    if "detT_1" in out and float(np.asarray(out["detT_1"]).reshape(-1)[0]) <= 0:
+        msgs.append(f"nu1* + gamma0* - 2 gamma*/theta - zeta*/2 = {float(np.asarray(out['detT_1']).reshape(-1)[0]):.4g}"
+                    " <= 0: grad T relaxes faster than the tracer's velocity, the D^T* response is not slaved "
+                    "to the gradient; D^T*, D*, Lambda are in doubt (docs/resonance.md)")
     return msgs
 
 

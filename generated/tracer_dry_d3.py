@@ -1,0 +1,234 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "tracer_dry_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Dry granular mixture (no gas phase), tracer limit, d = 3, first Sonine approximation.
+
+The reference for the dashed lines of the paper's Figs. 13-17: the homogeneous cooling
+state, tau0 = T0/T fixed by zeta0* = zeta*, the time derivative of the reference state
+acting on the unknowns (derivation: docs/dry_reference.md).  Outputs D0*[1], D*[1],
+D^T*[1] reduced as in 4.8-4.9, Lambda_1 + g* Lambda_g_1 of 8.3.  At alpha = alpha0 = 1 it
+is the elastic molecular mixture (the suspension scene with gamma* = gamma0* = 0).
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``tau0``
+* ``zeta``
+* ``zeta0``
+* ``nu1``
+* ``D0_1``
+* ``D_1``
+* ``DT_1``
+* ``Phi``
+* ``detT_1``
+* ``pstar``
+* ``xi``
+* ``Lambda_1``
+* ``Lambda_g_1``
+"""
+
+import numpy
+
+from ._runtime import _monotone_newton, _prepare  # noqa: F401
+
+SCENE = 'tracer_dry_d3'
+OUTPUT_KEYS = ('tau0', 'zeta', 'zeta0', 'nu1', 'D0_1', 'D_1', 'DT_1', 'Phi', 'detT_1', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1')
+OPERATION_COUNT = 428  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+}
+
+
+def evaluate(mu, omega, alpha, alpha0, phi):
+    """All outputs of the scene 'tracer_dry_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi})
+    mu = _args['mu']
+    omega = _args['omega']
+    alpha = _args['alpha']
+    alpha0 = _args['alpha0']
+    phi = _args['phi']
+    _c0_0 = (mu + 1)**(-1.0)
+    M = _c0_0
+    M0 = _c0_0*mu
+    _c0_1 = (1/2)*phi
+    _c0_2 = 1 - _c0_1
+    _c0_3 = 1 - phi
+    _c0_4 = _c0_3**(-3.0)
+    _c0_5 = _c0_2*_c0_4
+    chi = _c0_5  # 5.1
+    _c0_6 = _c0_3**(-1.0)
+    _c0_7 = _c0_3**(-2.0)
+    _c0_8 = _c0_7*phi
+    _c0_9 = omega + 1
+    _c0_10 = _c0_9**(-1.0)
+    _c0_11 = 3*omega
+    _c0_12 = _c0_10*_c0_11
+    _c0_13 = phi**2
+    _c0_14 = omega**2
+    _c0_15 = _c0_14/_c0_9**2
+    _c0_16 = _c0_13*_c0_15
+    chi0 = _c0_12*_c0_8 + 2*_c0_16*_c0_4 + _c0_6  # 5.2
+    phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_6*phi
+    _c0_17 = 6*phi
+    _c0_18 = _c0_4*phi
+    _c0_19 = _c0_3**(-4.0)
+    phi_dlnchi0 = phi*(_c0_10*_c0_17*_c0_4*omega + _c0_12*_c0_7 + 4*_c0_15*_c0_18 + 6*_c0_16*_c0_19 + _c0_7)/chi0
+    _c0_20 = alpha + 1
+    _c0_21 = 2*_c0_20*_c0_5
+    _c0_22 = _c0_21*phi + 1
+    pstar = _c0_22  # 3.15
+    dpstar = _c0_22 + phi*(_c0_17*_c0_19*_c0_2*_c0_20 - _c0_18*_c0_20 + _c0_21)
+    _c0_23 = 2 - phi
+    _c0_24 = 3*_c0_13 - _c0_17 + 1
+    phi_dmu0 = phi*(_c0_11*_c0_8 + 3*_c0_14*(2*_c0_23*_c0_4*phi + _c0_23*_c0_7 - _c0_6 - _c0_8) + 3*_c0_6*omega + _c0_6 - omega**3*(_c0_18*(_c0_17 - 6) + 3*_c0_19*_c0_24*phi + _c0_24*_c0_4 - 2*_c0_6))  # 5.3
+    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*chi*(1 - alpha**2)  # 2.17
+    # tau0: root of its residual; T0/T of the homogeneous cooling state (zeta0 = zeta)
+    def _residual_tau0(tau0):
+        _r1_0 = numpy.sqrt(mu)
+        _r1_1 = _r1_0**(-1.0)
+        _r1_2 = mu/tau0
+        _r1_3 = numpy.sqrt(_r1_2 + 1)
+        _r1_4 = numpy.sqrt(numpy.pi)
+        _r1_5 = ((1/2)*omega + 1/2)**2
+        _r1_6 = alpha0 + 1
+        _r1_7 = M*alpha0
+        _r1_8 = M*_r1_2 + M + _r1_2*_r1_7 + _r1_7 - 2
+        _r1_9 = M*_r1_1*_r1_3*_r1_4*_r1_5*_r1_6*_r1_8*chi0
+        _r1_10 = numpy.sqrt(tau0)
+        _r1_11 = (4/3)*_r1_10
+        _r1_12 = _r1_11*_r1_9 + zeta
+        _r1_13 = mu/tau0**2
+        return -_r1_12*tau0, -_r1_12 + tau0*((2/3)*M*_r1_0*_r1_4*_r1_5*_r1_6*_r1_8*chi0/(_r1_3*tau0**(3/2)) - M*_r1_1*_r1_11*_r1_3*_r1_4*_r1_5*_r1_6*chi0*(-M*_r1_13 - _r1_13*_r1_7) - 2/3*_r1_9/_r1_10)
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(2*M0*((1/2)*alpha0 + 1/2)/(-M*((1/2)*alpha0 + 1/2) + 1), (9/16)*mu*zeta**2/(numpy.pi*M**2*chi0**2*(alpha0 + 1)**2*((1/2)*omega + 1/2)**4*(-M*((1/2)*alpha0 + 1/2) + 1)**2)) + 0.0 * mu)
+    beta = mu/tau0  # 2.28
+    _c1_0 = M*alpha0
+    _c1_1 = M + _c1_0
+    _c1_2 = M*beta + _c1_0*beta + _c1_1 - 2
+    _c1_3 = beta + 1
+    _c1_4 = numpy.sqrt(_c1_3)
+    _c1_5 = alpha0 + 1
+    _c1_6 = numpy.sqrt(numpy.pi)
+    _c1_7 = (1/2)*omega + 1/2
+    _c1_8 = _c1_7**2
+    _c1_9 = M*_c1_5*_c1_6*_c1_8*chi0/numpy.sqrt(beta)
+    _c1_10 = (4/3)*_c1_4*_c1_9
+    zeta0 = -_c1_10*_c1_2  # 2.25
+    beta_dzeta0 = beta*((2/3)*M*_c1_2*_c1_4*_c1_5*_c1_6*_c1_8*chi0/beta**(3/2) - _c1_1*_c1_10 - 2/3*_c1_2*_c1_9/_c1_4)
+    nu1 = _c1_10  # b3
+    phi_Delta_phi0 = tau0*(-phi_dlnchi*zeta + phi_dlnchi0*zeta0)/beta_dzeta0
+    Phi_n = zeta*(phi_dlnchi + 1)
+    _c1_11 = beta**(-1.0)
+    _c1_12 = M0*_c1_5
+    X1 = 4*_c1_12*_c1_7**3*chi0*phi - mu*pstar + _c1_11*(1 - M)/M  # b16
+    _c1_13 = nu1 - zeta
+    DT_1 = X1/_c1_13
+    _c1_14 = (nu1 - 1/2*zeta)**(-1.0)
+    D0_1 = _c1_14*tau0
+    Y1_1 = DT_1*Phi_n + (1/2)*_c1_11*_c1_12*_c1_3*phi_dmu0 - dpstar*mu + phi_Delta_phi0  # b21
+    D_1 = Y1_1*_c1_14
+    detT_1 = _c1_13
+    _c1_15 = D0_1 + D_1
+    _c1_16 = 1/(D0_1*dpstar)
+    Lambda_1 = _c1_16*(DT_1*dpstar - _c1_15*pstar)  # 8.3
+    Lambda_g_1 = -_c1_15*_c1_16  # 8.3
+    _out = {
+        'tau0': tau0,
+        'zeta': zeta,
+        'zeta0': zeta0,
+        'nu1': nu1,
+        'D0_1': D0_1,
+        'D_1': D_1,
+        'DT_1': DT_1,
+        'Phi': Phi_n,
+        'detT_1': detT_1,
+        'pstar': pstar,
+        'xi': dpstar,
+        'Lambda_1': Lambda_1,
+        'Lambda_g_1': Lambda_g_1,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def tau0(mu, omega, alpha, alpha0, phi):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['tau0']
+
+
+def zeta(mu, omega, alpha, alpha0, phi):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['zeta']
+
+
+def zeta0(mu, omega, alpha, alpha0, phi):
+    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['zeta0']
+
+
+def nu1(mu, omega, alpha, alpha0, phi):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['nu1']
+
+
+def D0_1(mu, omega, alpha, alpha0, phi):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['D0_1']
+
+
+def D_1(mu, omega, alpha, alpha0, phi):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['D_1']
+
+
+def DT_1(mu, omega, alpha, alpha0, phi):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['DT_1']
+
+
+def Phi(mu, omega, alpha, alpha0, phi):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['Phi']
+
+
+def detT_1(mu, omega, alpha, alpha0, phi):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['detT_1']
+
+
+def pstar(mu, omega, alpha, alpha0, phi):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['pstar']
+
+
+def xi(mu, omega, alpha, alpha0, phi):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['xi']
+
+
+def Lambda_1(mu, omega, alpha, alpha0, phi):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega, alpha, alpha0, phi):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi)['Lambda_g_1']
