@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance figures clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance figures dsmc dsmc-relaxation clean-venv
 
 all: generated
 
@@ -54,6 +54,14 @@ tex: generated
 # where the Delta_theta0 resonance lies in the (sigma0/sigma, m0/m) plane of Figs. 13-17
 resonance: generated
 	$(PY) derivations/resonance_table.py
+
+# DSMC validation campaign -> docs/dsmc/ (about 20 minutes on 2 cores; resumes if interrupted)
+dsmc: generated
+	$(PY) derivations/dsmc_campaign.py
+
+# DSMC relaxation rates A, C and relax_ratio at three points around the resonance (~15 min)
+dsmc-relaxation: generated
+	$(PY) derivations/dsmc_relaxation.py
 
 # the paper's Figs. 1-4, 9-12, 13-17 and the stability map -> docs/figures/, docs/stability.md
 figures: generated

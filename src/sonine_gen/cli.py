@@ -5,7 +5,9 @@
 * ``sonine-gen segregation``: the segregation factor Lambda (8.3) at one point and g*,
   first and second Sonine, with the BNE/RBNE regime (``--dry``: no gas phase);
 * ``sonine-gen phase-diagram``: the marginal curve Lambda = 0 in the (sigma0/sigma, m0/m)
-  plane as CSV (zeros by branch, and the poles that are not marginal points) and a figure.
+  plane as CSV (zeros by branch, and the poles that are not marginal points) and a figure;
+* ``sonine-gen dsmc``: a DSMC run of the homogeneous steady state (``sonine_gen.dsmc``),
+  the measured theta, tau0, D0* with errors next to the theory (first, second Sonine).
 
 Defaults are the system of the paper's Figs. 1-4 (mu = 4, omega = 2, phi = 0.1,
 T_ex* = 0.1) at alpha = alpha0 = 0.8.
@@ -81,7 +83,48 @@ def _parser() -> argparse.ArgumentParser:
     pd.add_argument("--n-omega", type=int, default=75)
     pd.add_argument("--csv", default="marginal_curve.csv", help="output CSV (default marginal_curve.csv)")
     pd.add_argument("--figure", default="marginal_curve.png", help="output figure, '' for none")
+
+    ds = sub.add_parser("dsmc", help="DSMC of the homogeneous steady state against the theory")
+    for k, v in DEFAULTS.items():
+        ds.add_argument(f"--{k}", type=float, default=v, help=f"(default {v})")
+    from .dsmc import Config
+
+    c0 = Config()
+    ds.add_argument("--n-grains", type=int, default=c0.n_grains)
+    ds.add_argument("--n-tracers", type=int, default=c0.n_tracers)
+    ds.add_argument("--dt", type=float, default=c0.dt, help="time step in grain mean free times")
+    ds.add_argument("--blocks", type=int, default=c0.n_blocks)
+    ds.add_argument("--block", type=float, default=c0.block, help="block length in mean free times (0: auto)")
+    ds.add_argument("--seed", type=int, default=c0.seed)
+    ds.add_argument("--checkpoint", default=None, help="checkpoint file (.npz): resume if it exists")
+    ds.add_argument("--out", default=None, help="write the record as JSON to this file")
+    ds.add_argument("--json", action="store_true", help="print the record as JSON")
     return p
+
+
+def _dsmc(args) -> int:
+    from . import dsmc
+
+    p = dsmc.Params(**{k: getattr(args, k) for k in DEFAULTS})
+    c = dsmc.Config(n_grains=args.n_grains, n_tracers=args.n_tracers, dt=args.dt, n_blocks=args.blocks,
+                    block=args.block, seed=args.seed)
+    rec = dsmc.run(p, c, checkpoint=args.checkpoint, progress=not args.json)
+    if args.out:
+        with open(args.out, "w") as fh:
+            json.dump(rec, fh, indent=1)
+    if args.json:
+        print(json.dumps(rec))
+        return 0
+    print(f"DSMC {', '.join(f'{k}={v:g}' for k, v in vars(p).items())}: N={c.n_grains}, N0={c.n_tracers}, "
+          f"dt={c.dt} tau_c, {rec['n_blocks']} blocks of {rec['block_length_tau_c']:.3g} tau_c, {rec['wall_s']} s")
+    print(f"  {'quantity':<8} {'DSMC':>10} {'+-':>9} {'1st Sonine':>11} {'2nd Sonine':>11} {'dev 1st':>8} {'dev 2nd':>8}")
+    for k, (x, e, t1, t2) in dsmc.compare(rec).items():
+        print(f"  {k:<8} {x:10.5f} {e:9.2g} {t1:11.5f} {t2:11.5f} {x / t1 - 1:+8.2%} {x / t2 - 1:+8.2%}")
+    print(f"  D0* Green-Kubo {rec['D0_green_kubo']:.5f} +- {rec['D0_green_kubo_err']:.2g}; kurtosis a2 = "
+          f"{rec['a2']:.4f} +- {rec['a2_err']:.1g} (grains), {rec['a2_0']:.4f} +- {rec['a2_0_err']:.1g} (tracers)")
+    print(f"  collision frequency grain-grain {rec['nu_gg']:.4f} (Enskog {rec['nu_gg_enskog']:.4f}), "
+          f"grain-tracer {rec['nu_g0']:.4f} (Enskog {rec['nu_g0_enskog']:.4f})")
+    return 0
 
 
 def _segregation(args) -> int:
@@ -134,9 +177,9 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     import sonine_gen
 
-    if args.command in ("segregation", "phase-diagram"):
+    if args.command in ("segregation", "phase-diagram", "dsmc"):
         try:
-            return (_segregation if args.command == "segregation" else _phase_diagram)(args)
+            return {"segregation": _segregation, "phase-diagram": _phase_diagram, "dsmc": _dsmc}[args.command](args)
         except ValueError as exc:
             print(f"sonine-gen: error: {exc}", file=sys.stderr)
             return 2

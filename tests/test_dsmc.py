@@ -1,0 +1,135 @@
+"""DSMC of the homogeneous steady state (sonine_gen.dsmc): controls with exact answers, the
+collision frequencies, one inelastic point against the Maxwellian theory, reproducibility,
+checkpoints, dask ensembles and the CLI.  Small runs (seconds each); the validation
+campaign is `make dsmc` (docs/dsmc/)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import sonine_gen
+from sonine_gen import cli, dsmc
+
+SMALL = dict(n_grains=1000, n_tracers=1000)
+
+
+def _within(x, err, want, k=3.0):
+    return abs(x - want) <= k * err
+
+
+@pytest.fixture(scope="module")
+def elastic():
+    """alpha = alpha0 = 1: the Maxwellian at T_ex is exact, theta = tau0 = 1."""
+    return dsmc.run(dsmc.Params(2.0, 1.5, 1.0, 1.0, 0.2, 1.0), dsmc.Config(**SMALL, n_blocks=16, block=10.0, seed=3),
+                    progress=False)
+
+
+@pytest.fixture(scope="module")
+def equivalent():
+    """Mechanically equivalent tracers: tau0 = 1 and D0* = the grains' self-diffusion."""
+    return dsmc.run(dsmc.Params(1.0, 1.0, 0.8, 0.8, 0.2, 1.0), dsmc.Config(**SMALL, n_blocks=10, seed=4),
+                    progress=False)
+
+
+def test_elastic_control(elastic):
+    r = elastic
+    assert _within(r["theta"], r["theta_err"], 1.0) and _within(r["tau0"], r["tau0_err"], 1.0)
+    assert r["theta_err"] < 2e-3 and r["tau0_err"] < 3e-3  # the test has teeth
+    # Gaussian velocities: kurtosis excess 0 within errors
+    assert _within(r["a2"], r["a2_err"], 0.0) and _within(r["a2_0"], r["a2_0_err"], 0.0)
+    assert r["a2_err"] < 3e-3
+
+
+def test_equivalent_control(equivalent):
+    r = equivalent
+    assert _within(r["tau0"], r["tau0_err"], 1.0)
+    err = math.hypot(r["D0_err"], r["D_self_grains_err"])
+    assert _within(r["D0"], err, r["D_self_grains"]) and err < 0.05 * r["D0"]
+
+
+@pytest.mark.parametrize("pair", ["gg", "g0"])
+def test_collision_frequency_is_the_enskog_value(elastic, equivalent, pair):
+    """Measured collisions per particle and time against n chi pi sigma-bar^2 <|g|> with
+    <|g|> over random pairs of the same run (grain pairs: times (N-1)/N, the number of
+    partners a simulated grain has)."""
+    for r in (elastic, equivalent):
+        want = r[f"nu_{pair}_enskog"] * ((r["N"] - 1) / r["N"] if pair == "gg" else 1.0)
+        err = math.hypot(r[f"nu_{pair}_err"], r[f"nu_{pair}_enskog_err"])
+        assert _within(r[f"nu_{pair}"], err, want) and err < 0.01 * want
+
+
+def test_inelastic_point_against_the_steady_state_theory():
+    """mu = 8, omega = 2, alpha = 0.9, alpha0 = 0.7, phi = 0.2, T_ex* = 1 (the CLI example,
+    Figs. 9-12): theta and tau0 of the Maxwellian theory (2.18, 2.29) within 0.5 %."""
+    p = dsmc.Params(8.0, 2.0, 0.9, 0.7, 0.2, 1.0)
+    r = dsmc.run(p, dsmc.Config(**SMALL, n_blocks=10, seed=5), progress=False)
+    th = sonine_gen.evaluate(**vars(p))
+    assert r["theta_err"] < 1.5e-3 and r["tau0_err"] < 2.5e-3
+    assert abs(r["theta"] / th["theta"] - 1) < 5e-3 and abs(r["tau0"] / th["tau0"] - 1) < 5e-3
+
+
+def test_same_seed_same_numbers_and_checkpoint_resume(tmp_path):
+    p = dsmc.Params(0.5, 0.5, 0.9, 0.8, 0.1, 1.0)
+    c = dsmc.Config(n_grains=200, n_tracers=200, n_blocks=3, block=2.0, burn_in=2.0, seed=11)
+    a = dsmc.run(p, c, progress=False)
+    b = dsmc.run(p, c, progress=False)
+    drop = {"wall_s"}
+    assert {k: v for k, v in a.items() if k not in drop} == {k: v for k, v in b.items() if k not in drop}
+    ck = tmp_path / "run.npz"
+    assert dsmc.run(p, c, checkpoint=ck, progress=False, stop_after=1) is None and ck.exists()
+    resumed = dsmc.run(p, c, checkpoint=ck, progress=False)
+    assert {k: v for k, v in resumed.items() if k not in drop} == {k: v for k, v in a.items() if k not in drop}
+    with pytest.raises(ValueError, match="another run"):
+        dsmc.run(p, dsmc.Config(n_grains=200, n_tracers=200, n_blocks=4, block=2.0, burn_in=2.0, seed=11),
+                 checkpoint=ck, progress=False)
+
+
+def test_ensemble_through_dask_equals_direct_runs():
+    pytest.importorskip("dask")
+    pts = [(dsmc.Params(1.0, 1.0, 1.0, 1.0, 0.1, 1.0), dsmc.Config(n_grains=100, n_tracers=100, n_blocks=2,
+                                                                    block=1.0, burn_in=1.0, seed=s)) for s in (1, 2)]
+    got = dsmc.ensemble(pts, scheduler="sync", progress=False)
+    for (p, c), r in zip(pts, got):
+        want = dsmc.run(p, c, progress=False)
+        assert r["theta"] == want["theta"] and r["D0"] == want["D0"]
+
+
+def test_input_errors():
+    with pytest.raises(ValueError, match="alpha0"):
+        dsmc.Params(1, 1, 1, 1.5, 0.1, 1)
+    with pytest.raises(ValueError, match="phi"):
+        dsmc.Params(1, 1, 1, 1, 0.0, 1)
+    with pytest.raises(ValueError, match="n_grains"):
+        dsmc.Config(n_grains=1)
+    with pytest.raises(ValueError, match="dt"):
+        dsmc.Config(dt=0)
+
+
+def test_cli(tmp_path, capsys):
+    out = tmp_path / "r.json"
+    args = ["dsmc", "--mu", "2", "--omega", "1", "--alpha", "0.9", "--alpha0", "0.9", "--phi", "0.1", "--tex", "1",
+            "--n-grains", "200", "--n-tracers", "200", "--blocks", "2", "--block", "2", "--out", str(out)]
+    assert cli.main(args) == 0
+    text = capsys.readouterr().out
+    rec = json.loads(out.read_text())
+    assert "theta" in text and "2nd Sonine" in text and f"{rec['theta']:10.5f}" in text
+    for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex", "theta", "theta_err", "tau0", "tau0_err", "D0", "D0_err",
+              "code_version", "seed"):
+        assert k in rec
+    assert cli.main(args[:-2] + ["--alpha", "2"]) == 2
+
+
+def test_relaxation_rate_of_theta_elastic():
+    """Elastic grains relax to T_ex by the bath alone: dT/dt = 2 gamma (T_ex - T), exactly
+    linear, so A = -2 gamma* (units of nu).  A small run (noise ~6 %) within 25 %; the
+    resonance study with the tau0 rate C is `make dsmc-relaxation` (docs/dsmc/relaxation.md)."""
+    p = dsmc.Params(3.0, 1.9, 1.0, 1.0, 0.2, 1.0)
+    r = dsmc.relaxation(p, dsmc.Config(n_grains=5000, n_tracers=50, dt=0.01, seed=2), mode="theta",
+                        replicas=2, progress=False)
+    want = -2 * float(sonine_gen.evaluate(**vars(p))["gamma"])
+    assert abs(r["theory"] / want - 1) < 1e-10
+    assert abs(r["rate"] / want - 1) < 0.25 and np.isfinite(r["rate_err"])
+    with pytest.raises(ValueError, match="mode"):
+        dsmc.relaxation(p, mode="x")
