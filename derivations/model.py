@@ -271,8 +271,10 @@ def _closure_steps(m: _Steps, closure: dict[str, sp.Expr]) -> None:
 def _zeta_steps(m: _Steps):
     """zeta* (2.17) and zeta0*(beta) from the engine (2.25); returns (zeta, zeta0 of _beta, _beta)."""
     d = sp.Integer(m.dim)
-    zeta = m.define("zeta", sp.sqrt(2) * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * m.S["chi"] * (1 - alpha**2),
-                    "2.17", latex=r"\zeta^*")
+    # 1 - alpha^2 as (1 - alpha)(1 + alpha): 1 - alpha is exact in floating point near 1
+    # (Sterbenz), 1 - alpha**2 loses eps/(1 - alpha^2) of zeta* (5e-9 at 1 - alpha = 1e-8)
+    zeta = m.define("zeta", sp.sqrt(2) * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * m.S["chi"]
+                    * (1 - alpha) * (1 + alpha), "2.17", latex=r"\zeta^*")
     beta_ = pos("_beta")
     return zeta, m.engine(collision.frequencies()["zeta0"]).xreplace({pos("beta"): beta_}), beta_
 
@@ -399,8 +401,11 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
                  latex=r"\nu_\kappa^*")
     a_star = define("a_star", (1 + 3 * 2 ** (d - 3) / (d + 2) * chi * ph * (1 + alpha) ** 2 * (2 * alpha - 1))
                     / (nuk + gamma - sp.Rational(3, 2) * zeta), "a5", latex="a^*")
-    Phi = define("Phi_n", zeta * (1 + phi_dlnchi) - 2 * (1 / th - 1) * gamma * phi_dlnR,
-                 latex=r"\Phi")  # n d zeta/dn - 2 n gamma (1/theta-1) d ln gamma/dn, reduced (3.8)
+    # n d zeta/dn - 2 n gamma (1/theta - 1) d ln gamma/dn of 3.8, reduced.  At the steady state
+    # 2 gamma* (1/theta - 1) = zeta* (2.18), so Phi = zeta* (1 + phi dln chi - phi dln R): the
+    # difference of two O(1 - alpha) terms of the printed form (relative error eps/(1 - alpha),
+    # 1e-3 at 1 - alpha = 1e-12) becomes one product
+    Phi = define("Phi_n", zeta * (1 + phi_dlnchi - phi_dlnR), latex=r"\Phi")
     c_star = define("c_star", (a_star * Phi + 3 * 2 ** (d - 2) / (d + 2) * chi * ph * (1 + alpha)
                                * (1 + phi_dlnchi / 2) * alpha * (alpha - 1)) / (nuk + 3 * gamma), "a6", latex="c^*")
 

@@ -56,7 +56,7 @@ from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_d2'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar')
-OPERATION_COUNT = 711  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 712  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -92,8 +92,9 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
     _c0_3 = _c0_2*(1 - 7/16*phi)
     chi = _c0_3  # 5.1
     chi0 = (9/8)*_c0_2*omega*phi/(omega + 1) + _c0_1**(-1.0)  # 5.2
-    pstar = _c0_3*phi*(alpha + 1) + 1  # 3.15
-    zeta = (1/2)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*chi*(1 - alpha**2)  # 2.17
+    _c0_4 = alpha + 1
+    pstar = _c0_3*_c0_4*phi + 1  # 3.15
+    zeta = (1/2)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*_c0_4*chi*(1 - alpha)  # 2.17
     eps = (1/2)*zeta/lam  # 2.20.1
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):

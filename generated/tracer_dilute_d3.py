@@ -62,7 +62,7 @@ from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dilute_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 761  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 762  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -90,7 +90,7 @@ def evaluate(mu, omega, alpha, alpha0, lam):
     M = _c0_0
     M0 = _c0_0*mu
     lambda0 = lam*omega/mu  # 3.10b
-    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(1 - alpha**2)  # 2.17
+    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(1 - alpha)*(alpha + 1)  # 2.17
     eps = (1/2)*zeta/lam  # 2.20.1
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):

@@ -43,7 +43,7 @@ from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dry_d3'
 OUTPUT_KEYS = ('tau0', 'zeta', 'zeta0', 'nu1', 'D0_1', 'D_1', 'DT_1', 'Phi', 'detT_1', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1')
-OPERATION_COUNT = 428  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 429  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -101,7 +101,7 @@ def evaluate(mu, omega, alpha, alpha0, phi):
     _c0_23 = 2 - phi
     _c0_24 = 3*_c0_13 - _c0_17 + 1
     phi_dmu0 = phi*(_c0_11*_c0_8 + 3*_c0_14*(2*_c0_23*_c0_4*phi + _c0_23*_c0_7 - _c0_6 - _c0_8) + 3*_c0_6*omega + _c0_6 - omega**3*(_c0_18*(_c0_17 - 6) + 3*_c0_19*_c0_24*phi + _c0_24*_c0_4 - 2*_c0_6))  # 5.3
-    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*chi*(1 - alpha**2)  # 2.17
+    zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*_c0_20*chi*(1 - alpha)  # 2.17
     # tau0: root of its residual; T0/T of the homogeneous cooling state (zeta0 = zeta)
     def _residual_tau0(tau0):
         _r1_0 = numpy.sqrt(mu)
