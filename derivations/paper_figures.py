@@ -85,20 +85,44 @@ def figs_1_4(plt):
 
 
 # ------------------------------------------------------------------------ Figs. 9-12
-def figs_9_12(plt, dsmc=None):
+def _dsmc_points(mu, om):
+    """The campaign's records for one system of Figs. 9-12 (docs/dsmc/campaign.json), by alpha0."""
+    path = ROOT / "docs" / "dsmc" / "campaign.json"
+    if not path.exists():
+        return []
+    import json
+
+    recs = [r for r in json.loads(path.read_text()) if r.get("tag") == "fig9-12"
+            and abs(r["mu"] - mu) < 1e-12 and abs(r["omega"] - om) < 1e-12]
+    return sorted(recs, key=lambda r: r["alpha0"])
+
+
+def figs_9_12(plt):
     alpha0 = np.linspace(0.5, 1.0, 51)
     rows = []
     for fig_no, systems in FIG9_12_SYSTEMS.items():
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
         for ax, (mu, om), tag in zip(axes, systems, "ab"):
             out = sonine_gen.evaluate(mu=mu, omega=om, alpha0=alpha0, **FIG9_12)
+            pts = _dsmc_points(mu, om)
             if fig_no in (9, 10):
                 ax.plot(alpha0, out["tau0"], "-", color="C0", label="theory (Maxwellian, 2.29)")
+                if pts:
+                    ax.errorbar([r["alpha0"] for r in pts], [r["tau0"] for r in pts], [r["tau0_err"] for r in pts],
+                                fmt="o", color="C3", ms=4, capsize=2, label="DSMC (make dsmc)")
                 ax.set_ylabel(r"$T_0/T$")
             else:
                 for k, style in ((2, "-"), (1, "--")):
                     ax.plot(alpha0, out[f"D0_{k}"] / out[f"D0_{k}"][-1], style, color="C0",
                             label=f"{'second' if k == 2 else 'first'} Sonine")
+                ref = [r for r in pts if r["alpha0"] == 1.0]
+                if ref:  # DSMC D0(alpha0)/D0(1), errors of numerator and denominator combined
+                    d1, e1 = ref[0]["D0"], ref[0]["D0_err"]
+                    ys = [r["D0"] / d1 for r in pts]
+                    es = [y * np.hypot(r["D0_err"] / r["D0"], e1 / d1) if r is not ref[0] else 0.0
+                          for y, r in zip(ys, pts)]
+                    ax.errorbar([r["alpha0"] for r in pts], ys, es, fmt="o", color="C3", ms=4, capsize=2,
+                                label="DSMC (make dsmc)")
                 ax.set_ylabel(r"$D_0(\alpha_0)/D_0(1)$")
             ax.set_title(f"({tag}) μ = {mu:g}, ω = {om:.4g}", fontsize=10)
             ax.set_xlabel(r"$\alpha_0$")
@@ -107,8 +131,8 @@ def figs_9_12(plt, dsmc=None):
             if fig_no in (9, 10):
                 for i, a in enumerate(alpha0):
                     rows.append([mu, om, float(a), float(out["tau0"][i]), float(out["D0_1"][i]), float(out["D0_2"][i])])
-        fig.suptitle(f"Fig. {fig_no}: d = 3, α = {FIG9_12['alpha']}, φ = {FIG9_12['phi']}, T_ex* = {FIG9_12['tex']} "
-                     "(DSMC points: issue 6, not yet)", fontsize=9)
+        fig.suptitle(f"Fig. {fig_no}: d = 3, α = {FIG9_12['alpha']}, φ = {FIG9_12['phi']}, T_ex* = {FIG9_12['tex']}; "
+                     "DSMC: sonine_gen.dsmc, one standard error", fontsize=9)
         fig.tight_layout()
         save(fig, OUT / f"fig{fig_no:02d}_{'tau0' if fig_no in (9, 10) else 'D0'}")
         plt.close(fig)
