@@ -6,7 +6,10 @@ Contenders, all in this process and run:
 * ``lambdify``: what a user writes by hand from the same model: every output inlined into
   one un-simplified SymPy expression (no CSE) and ``sympy.lambdify``'d, with the two roots
   found by the same Newton iteration on lambdified, inlined residuals;
-* ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated.
+* ``lambdify(cse=True)``: the same, with SymPy's own CSE inside lambdify;
+* ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated;
+* scene-specialised modules (DESIGN.md, principle 4) on the same points: the segregation
+  scene (first-Sonine Lambda only), the dry mixture, and the dilute scene (at fixed lambda).
 
 Times are medians over repeats (after one warm-up call); ratios are against the generated
 module in the same run.  Not a test: nothing fails on timing.
@@ -51,7 +54,7 @@ def median_time(fn, repeats):
     return statistics.median(times)
 
 
-def lambdify_baseline():
+def lambdify_baseline(cse=False):
     scene = model.general_scene()
     args = [p.symbol for p in scene.inputs]
     roots = scene.roots()
@@ -65,12 +68,12 @@ def lambdify_baseline():
     res_t = inline(roots[1].residual)
     start_t = inline(roots[1].start)
     printer_mods = [{"Min": np.minimum, "Max": np.maximum}, "numpy"]
-    f_u = sp.lambdify(args + [u], [res_u, sp.diff(res_u, u)], modules=printer_mods, cse=False)
-    s_u = sp.lambdify(args, start_u, modules=printer_mods, cse=False)
-    f_t = sp.lambdify(args + [u, t0], [res_t, sp.diff(res_t, t0)], modules=printer_mods, cse=False)
-    s_t = sp.lambdify(args + [u], start_t, modules=printer_mods, cse=False)
+    f_u = sp.lambdify(args + [u], [res_u, sp.diff(res_u, u)], modules=printer_mods, cse=cse)
+    s_u = sp.lambdify(args, start_u, modules=printer_mods, cse=cse)
+    f_t = sp.lambdify(args + [u, t0], [res_t, sp.diff(res_t, t0)], modules=printer_mods, cse=cse)
+    s_t = sp.lambdify(args + [u], start_t, modules=printer_mods, cse=cse)
     outs = [inline(e) for e in scene.outputs.values()]
-    f_out = sp.lambdify(args + [u, t0], outs, modules=printer_mods, cse=False)
+    f_out = sp.lambdify(args + [u, t0], outs, modules=printer_mods, cse=cse)
     keys = list(scene.outputs)
     eps = np.finfo(float).eps
 
@@ -99,29 +102,42 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--mp-points", type=int, default=40)
     a = ap.parse_args(argv)
+    from sonine_gen.generated import segregation_d3, tracer_d3, tracer_dilute_d3, tracer_dry_d3
+
     pts = sample(a.points)
     t_gen = median_time(lambda: sonine_gen.evaluate(**pts), a.repeats)
-    t0 = time.perf_counter()
-    lam_eval, ops = lambdify_baseline()
-    t_build = time.perf_counter() - t0
-    t_lam = median_time(lambda: lam_eval(**pts), max(1, a.repeats // 2))
-    # consistency of the baseline (it is the same model): max relative difference
+    rows = [("generated numpy", t_gen)]
     sub = {k: v[:1000] for k, v in pts.items()}
-    g, l_ = sonine_gen.evaluate(**sub), lam_eval(**sub)
-    diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
+    g = sonine_gen.evaluate(**sub)
+    notes = []
+    for cse in (False, True):
+        t0 = time.perf_counter()
+        lam_eval, ops = lambdify_baseline(cse)
+        t_build = time.perf_counter() - t0
+        rows.append((f"lambdify, inlined, cse={cse}", median_time(lambda: lam_eval(**pts), max(1, a.repeats // 2))))
+        l_ = lam_eval(**sub)
+        diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
+        notes.append(f"lambdify(cse={cse}): build {t_build:.1f} s, max rel. difference to generated {diff:.1e}")
     mp_pts = sample(a.mp_points, seed=2)
     t = time.perf_counter()
     for i in range(a.mp_points):
         reference.reference(**{k: float(v[i]) for k, v in mp_pts.items()})
-    t_mp = (time.perf_counter() - t) / a.mp_points * a.points
-    from sonine_gen.generated import tracer_d3
+    rows.append(("mpmath reference (extrap.)", (time.perf_counter() - t) / a.mp_points * a.points))
+    dry_pts = {k: v for k, v in pts.items() if k != "tex"}
+    lam_pts = {**dry_pts, "lam": 10 ** np.random.default_rng(3).uniform(-2, 2, a.points)}
+    del lam_pts["phi"]
+    rows += [("segregation scene (Lambda_1)", median_time(lambda: segregation_d3.evaluate(**pts), a.repeats)),
+             ("dry scene (first Sonine)", median_time(lambda: tracer_dry_d3.evaluate(**dry_pts), a.repeats)),
+             ("dilute scene", median_time(lambda: tracer_dilute_d3.evaluate(**lam_pts), a.repeats))]
     print(f"general scene, all {len(g)} outputs, {a.points} points (medians of {a.repeats})")
-    print(f"  {'method':<28} {'seconds':>10} {'ns/point':>10} {'x generated':>12}")
-    for name, tt in (("generated numpy", t_gen), ("lambdify, inlined, no CSE", t_lam),
-                     ("mpmath reference (extrap.)", t_mp)):
-        print(f"  {name:<28} {tt:10.3f} {tt / a.points * 1e9:10.0f} {tt / t_gen:12.1f}")
-    print(f"  operations: generated {tracer_d3.OPERATION_COUNT}, inlined {ops} (sympy.count_ops)")
-    print(f"  lambdify build time {t_build:.1f} s; max rel. difference lambdify vs generated {diff:.1e}")
+    print(f"  {'method':<30} {'seconds':>10} {'ns/point':>10} {'x generated':>12}")
+    for name, tt in rows:
+        print(f"  {name:<30} {tt:10.3f} {tt / a.points * 1e9:10.0f} {tt / t_gen:12.2f}")
+    print(f"  operations: generated {tracer_d3.OPERATION_COUNT}, segregation {segregation_d3.OPERATION_COUNT}, "
+          f"inlined {ops} (sympy.count_ops)")
+    for n in notes:
+        print(f"  {n}")
+    return rows
 
 
 if __name__ == "__main__":

@@ -585,6 +585,25 @@ def dry_scene() -> Scene:
     return Scene("tracer_dry_d3", DRY_DOC, inputs, ns.steps, ns.outputs)
 
 
+SEGREGATION_KEYS = ["theta", "tau0", "gamma", "gamma0", "zeta", "nu1", "D0_1", "D_1", "DT_1", "relax_ratio", "Phi",
+                    "detT_1", "pstar", "xi", "Lambda_1", "Lambda_g_1"]
+
+
+@lru_cache(maxsize=None)
+def segregation_scene() -> Scene:
+    """The general scene cut to what a first-Sonine phase diagram needs (DESIGN.md,
+    principle 4): Lambda_1, Lambda_g_1, the coefficients and denominators of 8.3-8.4 and
+    the validity inputs; nu2..nu6, the host's a*, c* and the 2x2 systems are pruned."""
+    g = general_scene()
+    return Scene("segregation_d3", SEGREGATION_DOC, g.inputs, g.steps, {k: g.outputs[k] for k in SEGREGATION_KEYS})
+
+
+SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
+suspension, Lambda = Lambda_1 + g* Lambda_g_1, with D0*[1], D*[1], D^T*[1], p*, xi and what
+sonine_gen.validity needs (relax_ratio, detT_1, nu1*, gamma0*).  Same inputs and values as
+tracer_d3; everything else is pruned (used by sonine_gen.marginal_curve)."""
+
+
 DISK_DOC = """Tracer diffusion coefficients of a moderately dense granular suspension of hard disks, d = 2.
 
 Outputs as the d = 3 scene except D* (no consistent tracer chemical potential for disks is
@@ -713,4 +732,5 @@ SCENES = [
      r"Dilute, mechanically equivalent, first order in $1-\alpha$"),
     ("tracer_d2", disk_scene, "Hard disks, $d=2$"),
     ("tracer_dry_d3", dry_scene, r"Dry granular mixture (no gas phase): homogeneous cooling state, first Sonine"),
+    ("segregation_d3", segregation_scene, r"Segregation: first-Sonine $\Lambda$ of the general scene only"),
 ]

@@ -167,3 +167,28 @@ def test_cli_segregation_and_phase_diagram(tmp_path, capsys):
     assert lines[0].startswith("kind,branch,omega,mu") and any(x.startswith("zero,") for x in lines)
     assert fig_path.stat().st_size > 1000 and fig_path.with_suffix(".pdf").stat().st_size > 1000
     assert cli.main(["segregation", "--phi", "0.9"]) == 2
+
+
+def test_segregation_scene_against_the_reference():
+    """The pruned segregation scene (generated/segregation_d3.py, used by marginal_curve)
+    carries the same model: its outputs against the 50-digit reference, same error measure
+    and tolerance as the general scene (tests/test_generated_vs_reference.py)."""
+    from sonine_gen.generated import segregation_d3
+
+    from _tolerance import error
+
+    p = sample_box(60, seed=21)
+    got = segregation_d3.evaluate(**p)
+    assert set(got) < set(sonine_gen.OUTPUT_KEYS) and "D0_2" not in got
+    refs = [reference(**{k: float(v[i]) for k, v in p.items()}, internals=True) for i in range(60)]
+    ref = {k: np.array([float(r[k]) for r in refs]) for k in refs[0] if not isinstance(refs[0][k], str)}
+    mu_pstar = p["mu"] * ref["pstar"]
+    for k in ("theta", "tau0", "gamma", "gamma0", "zeta", "nu1", "D0_1", "D_1", "DT_1", "relax_ratio", "pstar", "xi"):
+        assert np.max(error(k, got[k], ref, mu_pstar)) <= 1e-11, k
+    for k in ("Lambda_1", "Lambda_g_1", "detT_1", "Phi"):  # relative to the size of their terms
+        scale = {"Lambda_1": (np.abs(ref["xi"] * ref["DT_1"]) + np.abs((ref["D0_1"] + ref["D_1"]) * ref["pstar"]))
+                 / np.abs(ref["xi"] * ref["D0_1"]),
+                 "Lambda_g_1": (np.abs(ref["D0_1"]) + np.abs(ref["D_1"])) / np.abs(ref["xi"] * ref["D0_1"]),
+                 "detT_1": np.abs(ref["nu1"]) + np.abs(ref["gamma0"]) + 2 * ref["gamma"] / ref["theta"] + ref["zeta"],
+                 "Phi": 10 * np.abs(ref["zeta"]) + 1e-300}[k]
+        assert np.max(np.abs(got[k] - ref[k]) / scale) <= 1e-11, k

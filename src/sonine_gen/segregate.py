@@ -33,12 +33,16 @@ from .resonance import NEAR_POLE
 ZERO_TOL = 1e-10
 
 
-def _module(reference: str):
-    from .generated import tracer_d3, tracer_dry_d3
+def _module(reference: str, order=None):
+    """The scene behind ``reference``; for first-Sonine work on the suspension the
+    segregation scene (the general one pruned to what Lambda_1 needs, about half the cost)."""
+    from .generated import segregation_d3, tracer_d3, tracer_dry_d3
 
     if reference not in ("suspension", "dry"):
         raise ValueError(f"reference must be 'suspension' or 'dry', got {reference!r}")
-    return tracer_d3 if reference == "suspension" else tracer_dry_d3
+    if reference == "dry":
+        return tracer_dry_d3
+    return segregation_d3 if order == 1 else tracer_d3
 
 
 def _check_g(g):
@@ -52,9 +56,10 @@ def _orders(reference: str):
     return (1, 2) if reference == "suspension" else (1,)
 
 
-def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension"):
-    """The outputs of the scene behind ``reference`` (tex is not used by the dry one)."""
-    mod = _module(reference)
+def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", order=None):
+    """The outputs of the scene behind ``reference`` (tex is not used by the dry one);
+    ``order=1`` may return only the first-Sonine outputs."""
+    mod = _module(reference, order)
     kw = dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
     if reference == "suspension":
         if tex is None:
@@ -153,7 +158,7 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     kw = dict(alpha=alpha, alpha0=alpha0, phi=phi, tex=tex, reference=reference)
 
     def lam_at(om, m):
-        out = evaluate(m, om, **{k: v for k, v in kw.items() if k != "reference"}, reference=reference)
+        out = evaluate(m, om, **{k: v for k, v in kw.items() if k != "reference"}, reference=reference, order=order)
         lam, res = combine(out, g, order)
         dens = _denominators(out, order)
         # Lambda times the denominators that vanish at its poles: continuous, same zeros

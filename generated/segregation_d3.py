@@ -1,0 +1,306 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "segregation_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
+suspension, Lambda = Lambda_1 + g* Lambda_g_1, with D0*[1], D*[1], D^T*[1], p*, xi and what
+sonine_gen.validity needs (relax_ratio, detT_1, nu1*, gamma0*).  Same inputs and values as
+tracer_d3; everything else is pruned (used by sonine_gen.marginal_curve).
+
+Inputs (valid ranges):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+* ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
+
+Outputs of :func:`evaluate` (dict of float64 arrays):
+
+* ``theta``
+* ``tau0``
+* ``gamma``
+* ``gamma0``
+* ``zeta``
+* ``nu1``
+* ``D0_1``
+* ``D_1``
+* ``DT_1``
+* ``relax_ratio``
+* ``Phi``
+* ``detT_1``
+* ``pstar``
+* ``xi``
+* ``Lambda_1``
+* ``Lambda_g_1``
+"""
+
+import numpy
+
+from ._runtime import _monotone_newton, _prepare  # noqa: F401
+
+SCENE = 'segregation_d3'
+OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'nu1', 'D0_1', 'D_1', 'DT_1', 'relax_ratio', 'Phi', 'detT_1', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1')
+OPERATION_COUNT = 672  # SymPy count_ops of the emitted steps
+
+#: name -> (lo, hi, lo_open, hi_open, interval text)
+_PARAMS = {
+    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
+    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
+    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+}
+
+
+def evaluate(mu, omega, alpha, alpha0, phi, tex):
+    """All outputs of the scene 'segregation_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.
+    """
+    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'tex': tex})
+    mu = _args['mu']
+    omega = _args['omega']
+    alpha = _args['alpha']
+    alpha0 = _args['alpha0']
+    phi = _args['phi']
+    tex = _args['tex']
+    _c0_0 = (mu + 1)**(-1.0)
+    M = _c0_0
+    M0 = _c0_0*mu
+    _c0_1 = (1/2)*phi
+    _c0_2 = 1 - _c0_1
+    _c0_3 = 1 - phi
+    _c0_4 = _c0_3**3
+    _c0_5 = _c0_4**(-1.0)
+    _c0_6 = _c0_2*_c0_5
+    chi = _c0_6  # 5.1
+    _c0_7 = _c0_3**(-1.0)
+    _c0_8 = _c0_3**2
+    _c0_9 = _c0_8**(-1.0)
+    _c0_10 = _c0_9*phi
+    _c0_11 = omega + 1
+    _c0_12 = _c0_11**(-1.0)
+    _c0_13 = 3*omega
+    _c0_14 = _c0_12*_c0_13
+    _c0_15 = phi**2
+    _c0_16 = omega**2
+    _c0_17 = _c0_16/_c0_11**2
+    _c0_18 = _c0_15*_c0_17
+    chi0 = _c0_10*_c0_14 + 2*_c0_18*_c0_5 + _c0_7  # 5.2
+    _c0_19 = 10*_c0_7
+    _c0_20 = numpy.sqrt(phi)
+    _c0_21 = (3/2)*_c0_20 + 1
+    R = _c0_19*phi + _c0_21*_c0_4  # 2.10
+    phi_dR = phi*(10*_c0_10 + _c0_19 - 3*_c0_21*_c0_8 + (3/4)*_c0_4/_c0_20)
+    _c0_22 = R - 1
+    _c0_23 = omega - 1
+    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*phi**3 + (133/50)*phi) + 1)
+    R0 = R + _c0_22*_c0_24  # 2.21
+    phi_dR0 = _c0_22*_c0_23*omega*phi*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + phi_dR*(_c0_24 + 1)
+    phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_7*phi
+    _c0_25 = 6*phi
+    _c0_26 = _c0_5*phi
+    _c0_27 = _c0_3**(-4.0)
+    phi_dlnchi0 = phi*(_c0_12*_c0_25*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_26 + 6*_c0_18*_c0_27 + _c0_9)/chi0
+    _c0_28 = alpha + 1
+    _c0_29 = 2*_c0_28*_c0_6
+    _c0_30 = _c0_29*phi + 1
+    pstar = _c0_30  # 3.15
+    dpstar = _c0_30 + phi*(_c0_2*_c0_25*_c0_27*_c0_28 - _c0_26*_c0_28 + _c0_29)
+    _c0_31 = 2 - phi
+    _c0_32 = 3*_c0_15 - _c0_25 + 1
+    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
+    _c0_33 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_33/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_34 = R**(-1.0)
+    lambda0 = R0*_c0_34*lambda_*omega/mu  # 3.10b
+    phi_dlnR = _c0_34*phi_dR
+    phi_dlnlam = _c0_34*phi_dR - 1
+    phi_dlnlam0 = -1 + phi_dR0/R0
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_28*_c0_33*chi*(1 - alpha)  # 2.17
+    eps = (1/2)*zeta/lambda_  # 2.20.1
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
+    theta = (u_theta + 1)**(-2.0)  # 2.18
+    gamma = lambda_/numpy.sqrt(theta)
+    # tau0: root of its residual (2.29); the temperature ratio T0/T
+    def _residual_tau0(tau0):
+        _r2_0 = 1/numpy.sqrt(theta)
+        _r2_1 = numpy.sqrt(mu)
+        _r2_2 = _r2_1**(-1.0)
+        _r2_3 = mu/tau0
+        _r2_4 = numpy.sqrt(_r2_3 + 1)
+        _r2_5 = numpy.sqrt(numpy.pi)
+        _r2_6 = ((1/2)*omega + 1/2)**2
+        _r2_7 = alpha0 + 1
+        _r2_8 = M*alpha0
+        _r2_9 = M*_r2_5*_r2_6*_r2_7*chi0*(M*_r2_3 + M + _r2_3*_r2_8 + _r2_8 - 2)
+        _r2_10 = _r2_2*_r2_4*_r2_9
+        _r2_11 = (4/3)*tau0**(3/2)
+        _r2_12 = mu/tau0**2
+        _r2_13 = numpy.sqrt(tau0)
+        return 2*_r2_0*lambda0*(tau0 - 1/theta) - _r2_10*_r2_11, -M*_r2_11*_r2_2*_r2_4*_r2_5*_r2_6*_r2_7*chi0*(-M*_r2_12 - _r2_12*_r2_8) + 2*_r2_0*lambda0 + (2/3)*_r2_1*_r2_9/(_r2_13*_r2_4) - 2*_r2_10*_r2_13
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(theta**(-1.0), (1/2)*M*mu*(alpha0 + 1)/(-1/2*M*(alpha0 + 1) + 1)) + 0.0 * mu)
+    _c2_0 = numpy.sqrt(theta)
+    _c2_1 = _c2_0**(-1.0)
+    gamma0 = _c2_1*lambda0
+    beta = mu/tau0  # 2.28
+    _c2_2 = M*beta
+    _c2_3 = M*alpha0
+    _c2_4 = M + _c2_3
+    _c2_5 = _c2_2 + _c2_3*beta + _c2_4 - 2
+    _c2_6 = beta + 1
+    _c2_7 = numpy.sqrt(_c2_6)
+    _c2_8 = alpha0 + 1
+    _c2_9 = numpy.sqrt(numpy.pi)
+    _c2_10 = (1/2)*omega + 1/2
+    _c2_11 = _c2_10**2
+    _c2_12 = M*_c2_11*_c2_8*_c2_9*chi0/numpy.sqrt(beta)
+    _c2_13 = (4/3)*_c2_12*_c2_7
+    zeta0 = -_c2_13*_c2_5  # 2.25
+    beta_dzeta0 = beta*((2/3)*M*_c2_11*_c2_5*_c2_7*_c2_8*_c2_9*chi0/beta**(3/2) - 2/3*_c2_12*_c2_5/_c2_7 - _c2_13*_c2_4)
+    nu1 = _c2_13  # b3
+    _c2_14 = theta**3
+    _c2_15 = tau0*theta
+    _c2_16 = theta**5
+    _c2_17 = theta**(11/2)
+    _c2_18 = 2*lambda0
+    _c2_19 = theta**4
+    Delta_theta0 = -_c2_14*(_c2_15*lambda0 - _c2_15*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_16*_c2_18 - _c2_16*lambda_ + _c2_17*beta_dzeta0 - _c2_17*zeta0 + 3*_c2_19*lambda_)  # d4
+    relax_A = lambda_*(theta - 3)/theta**(3/2)
+    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_18)
+    relax_ratio = relax_C/relax_A
+    _c2_20 = theta**(7/2)
+    _c2_21 = _c2_20*zeta0
+    _c2_22 = _c2_14*_c2_18
+    _c2_23 = theta**2
+    _c2_24 = phi_dlnchi*zeta
+    _c2_25 = 2*lambda_*phi_dlnlam
+    _c2_26 = Delta_theta0*_c2_25
+    _c2_27 = _c2_25*tau0
+    phi_Delta_phi0 = -(Delta_theta0*_c2_24*theta**(9/2) - _c2_14*_c2_26 + _c2_14*_c2_27 + _c2_18*_c2_23*phi_dlnlam0 + _c2_19*_c2_26 + _c2_20*_c2_24*tau0 - _c2_21*phi_dlnchi0*tau0 - _c2_22*phi_dlnlam0*tau0 - _c2_23*_c2_27)/(_c2_20*beta_dzeta0 - _c2_21 - _c2_22)  # d5
+    Phi_n = zeta*(-phi_dlnR + phi_dlnchi + 1)
+    L11 = gamma0 + nu1
+    shift_T = 2*gamma/theta + (1/2)*zeta
+    _c2_28 = M0*_c2_8
+    _c2_29 = beta**(-1.0)
+    X1 = 4*_c2_10**3*_c2_28*chi0*phi - mu*pstar + _c2_29*(Delta_theta0*_c2_2*theta - M + 1)/M  # b16
+    _c2_30 = L11 - shift_T
+    DT_1 = X1/_c2_30  # 4.11
+    _c2_31 = L11**(-1.0)
+    D0_1 = _c2_31*tau0  # 4.12
+    Y1_1 = DT_1*Phi_n + (1/2)*_c2_28*_c2_29*_c2_6*phi_dmu0 - dpstar*mu + phi_Delta_phi0  # b21
+    D_1 = Y1_1*_c2_31  # 4.13
+    detT_1 = _c2_30
+    _c2_32 = D0_1 + D_1
+    _c2_33 = 1/(D0_1*dpstar)
+    Lambda_1 = _c2_33*(DT_1*dpstar - _c2_32*pstar)  # 8.3
+    Lambda_g_1 = -_c2_32*_c2_33  # 8.3
+    _out = {
+        'theta': theta,
+        'tau0': tau0,
+        'gamma': gamma,
+        'gamma0': gamma0,
+        'zeta': zeta,
+        'nu1': nu1,
+        'D0_1': D0_1,
+        'D_1': D_1,
+        'DT_1': DT_1,
+        'relax_ratio': relax_ratio,
+        'Phi': Phi_n,
+        'detT_1': detT_1,
+        'pstar': pstar,
+        'xi': dpstar,
+        'Lambda_1': Lambda_1,
+        'Lambda_g_1': Lambda_g_1,
+    }
+    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
+
+
+def theta(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['theta']
+
+
+def tau0(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['tau0']
+
+
+def gamma(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['gamma']
+
+
+def gamma0(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['gamma0']
+
+
+def zeta(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['zeta']
+
+
+def nu1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['nu1']
+
+
+def D0_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['D0_1']
+
+
+def D_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['D_1']
+
+
+def DT_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['DT_1']
+
+
+def relax_ratio(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['relax_ratio']
+
+
+def Phi(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Phi']
+
+
+def detT_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['detT_1']
+
+
+def pstar(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['pstar']
+
+
+def xi(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['xi']
+
+
+def Lambda_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Lambda_1']
+
+
+def Lambda_g_1(mu, omega, alpha, alpha0, phi, tex):
+    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
+    return evaluate(mu, omega, alpha, alpha0, phi, tex)['Lambda_g_1']

@@ -1,0 +1,20 @@
+"""The benchmark script must not rot: `make bench` in a tiny configuration (no assertion on
+times, only that every contender ran and produced a positive time)."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_bench_evaluate_runs_tiny(capsys):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import bench_evaluate
+
+    rows = bench_evaluate.main(["--points", "300", "--repeats", "1", "--mp-points", "1"])
+    names = [n for n, _ in rows]
+    assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 7
+    assert all(np.isfinite(t) and t > 0 for _, t in rows)
+    assert "x generated" in capsys.readouterr().out
