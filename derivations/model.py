@@ -509,6 +509,12 @@ def build_dry(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     c = (1 + alpha0) / 2
     a_, b_ = 1 - c * M, c * M0
     K = 4 * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * chi0 * M * sbar_ ** (d - 1) * (1 + alpha0)  # 2.27
+    # the start rests on zeta0* = K sqrt((1+beta)/beta)(1 - cM(1+beta)): check it on the engine's zeta0*
+    form = K * sp.sqrt((1 + beta_) / beta_) * (1 - c * M * (1 + beta_))
+    for pt in ((sp.Rational(1, 3), sp.Rational(7, 5), sp.Rational(4, 5), sp.Rational(3, 2), 2),
+               (sp.Rational(3, 4), sp.Rational(1, 7), sp.Rational(1, 2), sp.Rational(6, 5), sp.Rational(1, 3))):
+        at = dict(zip((M, beta_, alpha0, chi0, omega), pt)) | {M0: 1 - pt[0]}
+        assert abs(sp.N((zeta0_of_beta - form).xreplace(at), 30)) < 1e-25, "2.27 prefactor"
     m.steps.append(Root(t0, t0 * (zeta0_of_beta.subs(beta_, mu / t0) - zeta),
                         sp.Max(2 * b_ / a_, 4 * mu * zeta**2 / (K * a_) ** 2),
                         doc="T0/T of the homogeneous cooling state (zeta0 = zeta)", label="",

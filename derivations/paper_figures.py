@@ -9,7 +9,6 @@ text says about them and what these show.
 from __future__ import annotations
 
 import csv
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +20,6 @@ from sonine_gen.segregate import marginal_curve
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "figures"
-sys.path.insert(0, str(ROOT / "tests"))
 
 # ---------------------------------------------------------------- parameters of the paper
 FIG1_4 = dict(phi=0.1, tex=0.1, systems=[(4.0, 2.0), (0.5, 0.8)])  # alpha = alpha0 varies
@@ -46,18 +44,17 @@ def write_csv(name, header, rows):
             w.writerow([f"{x:.17g}" if isinstance(x, float) else x for x in r])
 
 
-def _g(x):
-    return float(np.asarray(x))
-
-
 # ------------------------------------------------------------------------- Figs. 1-4
 def figs_1_4(plt):
     alpha = np.linspace(0.5, 1.0, 51)
-    rows = []
+    outs = [sonine_gen.evaluate(mu=mu, omega=om, alpha=alpha, alpha0=alpha, phi=FIG1_4["phi"], tex=FIG1_4["tex"])
+            for mu, om in FIG1_4["systems"]]
+    rows = [[mu, om, float(a)] + [float(out[f"{c}_{k}"][i]) for c, _ in COEFF.values() for k in (1, 2)]
+            + [float(out["relax_ratio"][i]), float(out["detT_1"][i])]
+            for (mu, om), out in zip(FIG1_4["systems"], outs) for i, a in enumerate(alpha)]
     for fig_no, (key, ylabel) in COEFF.items():
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
-        for ax, (mu, om), tag in zip(axes, FIG1_4["systems"], "ab"):
-            out = sonine_gen.evaluate(mu=mu, omega=om, alpha=alpha, alpha0=alpha, phi=FIG1_4["phi"], tex=FIG1_4["tex"])
+        for ax, (mu, om), out, tag in zip(axes, FIG1_4["systems"], outs, "ab"):
             for k, style in ((2, "-"), (1, "--")):
                 y = out[f"{key}_{k}"] / out[f"{key}_{k}"][-1]  # alpha = 1 is the last point
                 ax.plot(alpha, y, style, color="C0", label=f"{'second' if k == 2 else 'first'} Sonine")
@@ -70,11 +67,6 @@ def figs_1_4(plt):
             ax.set_ylabel(f"${ylabel}$")
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
-            if fig_no == 1:  # one CSV for Figs. 1-4
-                for i, a in enumerate(alpha):
-                    rows.append([mu, om, float(a)] + [float(out[f"{c}_{k}"][i]) for c, _ in COEFF.values()
-                                                       for k in (1, 2)] + [float(out["relax_ratio"][i]),
-                                                                             float(out["detT_1"][i])])
         fig.suptitle(f"Fig. {fig_no}: d = 3, φ = {FIG1_4['phi']}, T_ex* = {FIG1_4['tex']}; each coefficient over its "
                      "elastic value in the same approximation", fontsize=9)
         fig.tight_layout()
@@ -172,7 +164,7 @@ def figs_13_17(plt):
 def stability(plt, n=400_000, seed=20261213):
     """Scan of the parameter box of Sec. VII: sign of the tracer-mode decay rate (6.7) in
     both approximations, and where the Sonine systems themselves fail."""
-    from conftest import sample_box  # the box of the core-toolkit issue
+    from sonine_gen.sweep import sample_box
 
     p = sample_box(n, seed)
     out = sonine_gen.evaluate(**p)

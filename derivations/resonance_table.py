@@ -20,9 +20,9 @@ def poles(omega, alpha, phi, tex=0.1, key="relax_ratio", at=1.0):
     r = sonine_gen.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha, phi=phi, tex=tex)[key]
 
     def f(m):
-        return float(sonine_gen.evaluate(mu=m, omega=omega, alpha=alpha, alpha0=alpha, phi=phi, tex=tex)[key]) - at + 1
+        return float(sonine_gen.evaluate(mu=m, omega=omega, alpha=alpha, alpha0=alpha, phi=phi, tex=tex)[key]) - at
 
-    return [resonance.find_pole(f, mu[i], mu[i + 1]) for i in np.where(np.diff(np.sign(r - at)))[0]]
+    return [resonance.bisect(f, mu[i], mu[i + 1]) for i in np.where(np.diff(np.sign(r - at)))[0]]
 
 
 def main() -> int:

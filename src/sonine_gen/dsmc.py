@@ -211,6 +211,12 @@ class Simulation:
             self.r0 += 0.5 * h * (v0_old + self.v0)
             self.t += h
 
+    def burn_in(self):
+        """Advance to the steady state: burn_in mean free times and at least 10 of the slowest
+        relaxation time (bath of either species, collisions)."""
+        relax = max(1 / self.k["gamma"], 1 / self.k["gamma0"], self.tau_c)
+        self.advance(int(math.ceil(max(self.c.burn_in * self.tau_c, 10 * relax) / self.h)))
+
     # --------------------------------------------------------------- measurement
     def _mean_g(self, pairs=2000):
         """<|g|> over random grain pairs and random tracer-grain pairs."""
@@ -291,8 +297,8 @@ def _block_steps(sim: Simulation) -> int:
         nu0 = k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * math.sqrt(8 / math.pi * (1 + 1 / sim.p.mu))
         rate = min(nu0 * 2 * k["M"] + k["gamma0"], 1 / sim.tau_c + k["gamma"])
         L = 20 / rate
-    n = max(2 * round(L / sim.h / 2), 2 * c.sample_every)
-    return n - n % (2 * c.sample_every) or 2 * c.sample_every
+    unit = 2 * c.sample_every  # both halves of a block are whole numbers of sampling intervals
+    return unit * max(1, 2 * round(L / sim.h / 2) // unit)
 
 
 def run(params: Params, config: Config = Config(), *, checkpoint: str | os.PathLike | None = None,
@@ -320,8 +326,7 @@ def run(params: Params, config: Config = Config(), *, checkpoint: str | os.PathL
             burned = True
     nb = _block_steps(sim)
     if not burned:
-        relax = max(1 / sim.k["gamma"], 1 / sim.k["gamma0"], sim.tau_c)
-        sim.advance(int(math.ceil(max(config.burn_in * sim.tau_c, 10 * relax) / sim.h)))
+        sim.burn_in()
     bar = tqdm(total=config.n_blocks, initial=len(blocks), desc="dsmc blocks", unit="block", disable=not progress)
     new = 0
     while len(blocks) < config.n_blocks:
@@ -414,8 +419,7 @@ def relaxation(params: Params, config: Config = Config(), *, mode: str = "theta"
     runs = [(rep, f) for rep in range(replicas) for f in (factor, 1 / factor)]
     for rep, f in tqdm(runs, desc=f"relaxation {mode}", unit="run", disable=not progress):
         sim = Simulation(params, Config(**{**asdict(config), "seed": config.seed + 1000 * rep + (f < 1)}))
-        relax = max(1 / sim.k["gamma"], 1 / sim.k["gamma0"], sim.tau_c)
-        sim.advance(int(math.ceil(max(config.burn_in * sim.tau_c, 10 * relax) / sim.h)))
+        sim.burn_in()
 
         def y():
             T = (sim.v**2).sum(1).mean() / D

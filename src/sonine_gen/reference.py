@@ -165,6 +165,22 @@ class _State:
         return _bracket_root(lambda t: self.Omega0(theta, t), mp.mpf("0.5"), mp.mpf(2))
 
 
+def _xi(phi, alpha):  # xi = p* + phi dp*/dphi (Sec. VIII)
+    return pstar(phi, alpha) + phi_deriv(lambda p: pstar(p, alpha), phi)
+
+
+def _x1(t0_total, mu, ps, omega, M0, c0, phi, alpha0):  # b16; t0_total = tau0 + theta Delta_theta0
+    return t0_total - mu * ps + (1 + omega) ** D * M0 * c0 * phi * (1 + alpha0) / 2
+
+
+def _y1_sources(phiDph, mu, xi, M0, alpha0, beta, phi_dmu0):  # b21 / b22.1 without Phi D^T*
+    return phiDph - mu * xi + M0 * (1 + alpha0) * (1 + beta) / beta * phi_dmu0 / 2
+
+
+def _segregation(xi, ps, DT, D0, Dm):  # 8.3: Lambda = Lambda_k + g* Lambda_g_k
+    return (xi * DT - (D0 + Dm) * ps) / (xi * D0), -(D0 + Dm) / (xi * D0)
+
+
 def reference(mu, omega, alpha, alpha0, phi=None, tex=None, *, lam=None, dps=50, internals=False) -> dict:
     """All outputs of the general scene (``phi``, ``tex``) or of the dilute scene (``lam``),
     as mpmath numbers computed at ``dps`` decimal digits.  With ``internals`` the dict also
@@ -218,9 +234,9 @@ def _coefficients(st: _State, th, t0) -> dict:
 
     # source terms
     ps = pstar(phi, alpha)
-    dps_ = ps + phi_deriv(lambda p: pstar(p, alpha), phi)
+    dps_ = _xi(phi, alpha)
     phi_dmu0 = phi_deriv(lambda p: mu0_over_T(p, omega), phi)
-    X1 = t0 + th * Dth - mu * ps + (1 + omega) ** d * M0 * c0 * phi * (1 + alpha0) / 2  # b16
+    X1 = _x1(t0 + th * Dth, mu, ps, omega, M0, c0, phi, alpha0)
     b14 = (mp.mpf(d) / 4 * M0 * (1 + omega) ** d * c0 * phi * (1 + alpha0) * (  # b14 / (n0 T^2/m)
         M * t0 / M0 * ((d + 2) * (M0**2 - 1) + (2 * d - 5 - 9 * alpha0) * M0 * M
                        + (d - 1 + 3 * alpha0 + 6 * alpha0**2) * M**2) + 6 * M**2 * (1 + alpha0) ** 2))
@@ -231,7 +247,7 @@ def _coefficients(st: _State, th, t0) -> dict:
             - (d + 2) * beta * (1 + beta))
 
     def Y1(DT):  # b22.1
-        return Phi * DT + phiDph - mu * dps_ + M0 * (1 + alpha0) * (1 + beta) / beta * phi_dmu0 / 2
+        return Phi * DT + _y1_sources(phiDph, mu, dps_, M0, alpha0, beta, phi_dmu0)
 
     def Y2(a0):  # b22.2
         return Phi * a0 + phiDph / t0**2 + M**2 / M0 * (1 + alpha0) * phi_dmu0 / (2 * (d + 2)) * poly
@@ -255,10 +271,8 @@ def _coefficients(st: _State, th, t0) -> dict:
         out[f"DU_{n}"] = solve(L, [gamma0 - gamma, 0], n)[0]
         a0 = DT[1] if n == 2 else 0
         out[f"D_{n}"] = solve(L, [Y1(DT[0]) - t0**2 * nu["nu3"] * cc, Y2(a0) - nu["nu6"] * cc], n)[0]
-    for n in (1, 2):  # 8.3: Lambda = Lambda_n + g* Lambda_g_n
-        s0 = out[f"D0_{n}"] + out[f"D_{n}"]
-        out[f"Lambda_{n}"] = (dps_ * out[f"DT_{n}"] - s0 * ps) / (dps_ * out[f"D0_{n}"])
-        out[f"Lambda_g_{n}"] = -s0 / (dps_ * out[f"D0_{n}"])
+    for n in (1, 2):
+        out[f"Lambda_{n}"], out[f"Lambda_g_{n}"] = _segregation(dps_, ps, out[f"DT_{n}"], out[f"D0_{n}"], out[f"D_{n}"])
     # where the Sonine systems fail (stability scan) and the tracer-mode decay rate 6.7
     out.update(detT_1=LT[0, 0], detT_2=mp.det(LT), det0_2=mp.det(L), Phi=Phi, pstar=ps, xi=dps_,
                detT_scale=abs(LT[0, 0] * LT[1, 1]) + abs(LT[0, 1] * LT[1, 0]),
@@ -302,7 +316,6 @@ def reference_dry(mu, omega, alpha, alpha0, phi, *, dps=50, internals=False) -> 
     Delta_theta0 = 0 and no bath."""
     with mp.workdps(dps):
         mu, omega, alpha, alpha0, phi = (mp.mpf(x) for x in (mu, omega, alpha, alpha0, phi))
-        d = D
         M0 = mu / (1 + mu)
 
         def tau0_of(p):
@@ -315,18 +328,17 @@ def reference_dry(mu, omega, alpha, alpha0, phi, *, dps=50, internals=False) -> 
         zeta = zeta_star(phi, alpha)
         nu1 = collision_frequencies(beta, t0, mu, omega, alpha0, c0)["nu1"]
         phiDph = phi_deriv(tau0_of, phi)
-        ps = pstar(phi, alpha)
-        xi = ps + phi_deriv(lambda p: pstar(p, alpha), phi)
+        ps, xi = pstar(phi, alpha), _xi(phi, alpha)
         Phi = zeta * (1 + phi_deriv(lambda p: mp.log(chi(p)), phi))
         phi_dmu0 = phi_deriv(lambda p: mu0_over_T(p, omega), phi)
-        X1 = t0 - mu * ps + (1 + omega) ** d * M0 * c0 * phi * (1 + alpha0) / 2  # b16, Delta_theta0 = 0
+        X1 = _x1(t0, mu, ps, omega, M0, c0, phi, alpha0)  # Delta_theta0 = 0
         DT = X1 / (nu1 - zeta)
         D0 = t0 / (nu1 - zeta / 2)
-        Y1 = Phi * DT + phiDph - mu * xi + M0 * (1 + alpha0) * (1 + beta) / beta * phi_dmu0 / 2  # b21
+        Y1 = Phi * DT + _y1_sources(phiDph, mu, xi, M0, alpha0, beta, phi_dmu0)
         Dm = Y1 / (nu1 - zeta / 2)
         out = {"tau0": t0, "zeta": zeta, "zeta0": zeta0_star(beta, mu, omega, alpha0, c0), "nu1": nu1,
-               "D0_1": D0, "D_1": Dm, "DT_1": DT,
-               "Lambda_1": (xi * DT - (D0 + Dm) * ps) / (xi * D0), "Lambda_g_1": -(D0 + Dm) / (xi * D0)}
+               "D0_1": D0, "D_1": Dm, "DT_1": DT}
+        out["Lambda_1"], out["Lambda_g_1"] = _segregation(xi, ps, DT, D0, Dm)
         if internals:
             out.update(phi_Delta_phi0=phiDph, X1=X1, Y1_1=Y1)
         return out

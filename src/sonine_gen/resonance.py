@@ -42,15 +42,21 @@ def validity(out: dict, near: float = NEAR_POLE) -> dict[str, np.ndarray]:
     near_res = np.abs(r - 1) < near
     slow = r < 1
     if "detT_1" in out:
-        det = np.asarray(out["detT_1"], dtype=float)
-        near_det = np.abs(det) < near * (np.asarray(out["nu1"]) + np.asarray(out["gamma0"]))
-        fast_t = det <= 0
+        near_det, fast_t = determinant_masks(out, near)
     else:
         near_det = fast_t = np.zeros(r.shape, dtype=bool)
     near_pole = near_res | near_det
     return {"near_resonance": near_res, "near_determinant": near_det, "near_pole": near_pole,
             "slow_tracer": slow, "fast_temperature": fast_t,
             "valid": np.isfinite(r) & ~near_pole & ~slow & ~fast_t}
+
+
+def determinant_masks(out: dict, near: float = NEAR_POLE):
+    """(near_determinant, fast_temperature) from ``detT_1`` and the tracer's velocity
+    relaxation nu1* + gamma0* (gamma0* = 0 without a bath, as for the dry mixture)."""
+    det = np.asarray(out["detT_1"], dtype=float)
+    rate = np.asarray(out["nu1"]) + np.asarray(out.get("gamma0", 0.0))
+    return np.abs(det) < near * rate, det <= 0
 
 
 def warnings(out: dict, near: float = NEAR_POLE) -> list[str]:

@@ -27,8 +27,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .resonance import NEAR_POLE
-
 #: a converged bracket is a zero of Lambda when the terms of 8.4 cancel to this (relative)
 ZERO_TOL = 1e-10
 
@@ -68,19 +66,24 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", or
     return mod.evaluate(**kw)
 
 
+def _terms(out: dict, g, order: int):
+    """The two terms of 8.4, xi D^T* and (D0* + D*)(g* + p*), for finite g*."""
+    D0, D, DT = out[f"D0_{order}"], out[f"D_{order}"], out[f"DT_{order}"]
+    return out["xi"] * DT, (D0 + D) * (g + out["pstar"])
+
+
 def combine(out: dict, g, order: int):
     """(Lambda, relative residual of 8.4) at g* from the outputs of a scene.  For infinite
     g* the first entry is sign(g*) Lambda_g (same sign as Lambda) and the residual that of
     D0* + D* = 0."""
     g = _check_g(g)
     L, Lg = out[f"Lambda_{order}"], out[f"Lambda_g_{order}"]
-    D0, D, DT = out[f"D0_{order}"], out[f"D_{order}"], out[f"DT_{order}"]
-    xi, p = out["xi"], out["pstar"]
+    D0, D = out[f"D0_{order}"], out[f"D_{order}"]
     inf = np.isinf(g)
     gf = np.where(inf, 0.0, g)
     with np.errstate(invalid="ignore", over="ignore"):
         lam = np.where(inf, np.sign(g) * Lg, L + gf * Lg)
-        t1, t2 = xi * DT, (D0 + D) * (gf + p)
+        t1, t2 = _terms(out, gf, order)
         res = np.where(inf, np.abs(D0 + D) / (np.abs(D0) + np.abs(D)), np.abs(t1 - t2) / (np.abs(t1) + np.abs(t2)))
     return lam, res
 
@@ -89,12 +92,11 @@ def _negligible(out: dict, g, order: int):
     """Both terms of 8.4 at rounding level of their natural size xi D0* (g* + p*): Lambda = 0
     identically (mechanically equivalent particles), so the relative residual is noise."""
     g = np.asarray(g, dtype=float)
-    D0, D, DT = out[f"D0_{order}"], out[f"D_{order}"], out[f"DT_{order}"]
-    xi, p = out["xi"], out["pstar"]
+    D0, D = out[f"D0_{order}"], out[f"D_{order}"]
     if np.isinf(g).any():
         return np.abs(D0 + D) <= 1e-12 * np.abs(D0)
-    size = np.abs(xi * D0) * (np.abs(g) + p)
-    return np.abs(xi * DT) + np.abs((D0 + D) * (g + p)) <= 1e-12 * size
+    t1, t2 = _terms(out, g, order)
+    return np.abs(t1) + np.abs(t2) <= 1e-12 * np.abs(out["xi"] * D0) * (np.abs(g) + out["pstar"])
 
 
 def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension") -> dict:
@@ -155,10 +157,8 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     mu = np.geomspace(lo_mu, hi_mu, n_mu)
     O, Mu = np.meshgrid(omega, mu, indexing="ij")
-    kw = dict(alpha=alpha, alpha0=alpha0, phi=phi, tex=tex, reference=reference)
-
     def lam_at(om, m):
-        out = evaluate(m, om, **{k: v for k, v in kw.items() if k != "reference"}, reference=reference, order=order)
+        out = evaluate(m, om, alpha, alpha0, phi, tex, reference=reference, order=order)
         lam, res = combine(out, g, order)
         dens = _denominators(out, order)
         # Lambda times the denominators that vanish at its poles: continuous, same zeros
@@ -186,14 +186,13 @@ def _valid(out: dict, g) -> np.ndarray:
     the dry mixture its D^T* conditions with nu1* - zeta* in place of detT_1.  For
     |g*| -> oo Lambda involves D^T* only through Phi D^T* in D* (b21), so the D^T*
     conditions matter only where Phi != 0 (not for elastic collisions)."""
-    det = np.asarray(out["detT_1"])
-    rate = np.asarray(out["nu1"]) + np.asarray(out.get("gamma0", 0.0))
-    bad_det = (det <= 0) | (np.abs(det) < NEAR_POLE * rate)
+    from .resonance import determinant_masks, validity
+
+    near_det, fast_t = determinant_masks(out)
+    bad_det = near_det | fast_t
     if np.isinf(g):
         bad_det = bad_det & (np.asarray(out["Phi"]) != 0)
     if "relax_ratio" in out:
-        from .resonance import validity
-
         v = validity(out)
         return np.isfinite(out["relax_ratio"]) & ~v["near_resonance"] & ~v["slow_tracer"] & ~bad_det
     return ~bad_det

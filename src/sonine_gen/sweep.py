@@ -14,6 +14,24 @@ from __future__ import annotations
 import numpy as np
 
 
+def sample_box(n: int, seed: int) -> dict[str, np.ndarray]:
+    """``n`` seeded random points of the parameter box of the applications and core issues:
+    mu in [1e-2, 1e2] log-uniform, omega in [0.2, 5], alpha, alpha0 in [0.3, 1], phi in
+    [1e-4, 0.45] (log-uniform below 0.01, uniform above: half the points each), T_ex* in
+    [1e-3, 1e2] log-uniform."""
+    rng = np.random.default_rng(seed)
+    low = rng.random(n) < 0.5
+    phi = np.where(low, 10 ** rng.uniform(-4, -2, n), rng.uniform(0.01, 0.45, n))
+    return {
+        "mu": 10 ** rng.uniform(-2, 2, n),
+        "omega": rng.uniform(0.2, 5, n),
+        "alpha": rng.uniform(0.3, 1, n),
+        "alpha0": rng.uniform(0.3, 1, n),
+        "phi": phi,
+        "tex": 10 ** rng.uniform(-3, 2, n),
+    }
+
+
 def sweep(evaluate=None, *, chunks=65536, keys=None, compute=True, progress=True, scheduler=None, **params):
     """Evaluate ``evaluate(**params)`` (default: :func:`sonine_gen.evaluate` at order 2)
     chunk by chunk.  ``params`` broadcast like numpy arrays; ``chunks`` is the dask chunk
