@@ -192,3 +192,18 @@ def test_segregation_scene_against_the_reference():
                  "detT_1": np.abs(ref["nu1"]) + np.abs(ref["gamma0"]) + 2 * ref["gamma"] / ref["theta"] + ref["zeta"],
                  "Phi": 10 * np.abs(ref["zeta"]) + 1e-300}[k]
         assert np.max(np.abs(got[k] - ref[k]) / scale) <= 1e-11, k
+
+
+def test_validity_of_lambda_follows_the_regime():
+    """Fig. 15 point (alpha = 1, sigma0/sigma = 2, m0/m = 3.6, above the D^T* pole line):
+    with g* = 0 Lambda needs D^T* (detT_1 < 0: in doubt); at |g*| -> oo only D0* + D*,
+    which is free of D^T* for elastic collisions (Phi = 0) -- valid; at alpha = 0.8
+    (Phi != 0) not.  segregation() and marginal_curve() use the same rule."""
+    kw = dict(mu=3.6, omega=2.0, phi=0.2, tex=0.1)
+    assert sonine_gen.segregation(alpha=1.0, alpha0=1.0, **kw)["detT_1"] < 0
+    assert not sonine_gen.segregation(alpha=1.0, alpha0=1.0, g=0.0, **kw)["valid"]
+    assert sonine_gen.segregation(alpha=1.0, alpha0=1.0, g=-np.inf, **kw)["valid"]
+    assert not sonine_gen.segregation(alpha=0.8, alpha0=0.8, g=-np.inf, **kw)["valid"]
+    c = seg.marginal_curve([2.0], alpha=1.0, alpha0=1.0, phi=0.2, tex=0.1, g=-np.inf)
+    z = c.zeros[np.argmin(np.abs(c.zeros[:, 2] - 3.6))]
+    assert abs(z[2] - 3.6) < 0.01 and z[4] == 1

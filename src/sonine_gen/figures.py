@@ -42,11 +42,12 @@ def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole
     for b in np.unique(z[:, 0]):
         o, m, ok = (z[z[:, 0] == b, k] for k in (1, 2, 4))
         ok = ok > 0
-        # valid stretches in the given style; where Lambda is in doubt (validity) thin dotted
-        grow = ok | np.r_[ok[1:], False] | np.r_[False, ok[:-1]]
+        # valid stretches in the given style; where Lambda is in doubt (validity) thin dotted,
+        # reaching to the neighbouring valid points so that the two styles join
+        doubt = ~ok
+        dotted = doubt | np.r_[doubt[1:], False] | np.r_[False, doubt[:-1]]
         ax.plot(o, np.where(ok, m, np.nan), style, color=color, lw=1.6, label=label if first else None)
-        ax.plot(o, np.where(grow & ~ok | ~grow, m, np.nan) if not ok.all() else np.full_like(m, np.nan), ":",
-                color=color, lw=1.0)
+        ax.plot(o, np.where(dotted, m, np.nan), ":", color=color, lw=1.0)
         first = False
     if poles and curve.poles:
         for cause, marker in (("resonance", "x"), ("determinant", "+")):

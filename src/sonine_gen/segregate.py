@@ -106,7 +106,8 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
     Lambda > 0, "RBNE" for Lambda < 0, "none" at Lambda = 0) and, for the suspension,
     ``relax_ratio``, ``detT_1`` and ``valid`` (False near the Delta_theta0 pole, for
     relax_ratio < 1 or detT_1 <= 0, where Lambda is not meaningful:
-    :func:`sonine_gen.validity`).  For infinite g the
+    :func:`sonine_gen.validity`; the same rule as the marginal curves, so for |g*| -> oo
+    the D^T* conditions count only where Phi != 0).  For infinite g the
     Lambda entries are +-inf with the sign of the limit."""
     g = _check_g(g)
     out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference)
@@ -118,10 +119,8 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
         res[f"Lambda_{k}"] = lam
         res[f"regime_{k}"] = np.where(lam > 0, "BNE", np.where(lam < 0, "RBNE", "none"))
     if reference == "suspension":
-        from .resonance import validity
-
         res["relax_ratio"], res["detT_1"] = out["relax_ratio"], out["detT_1"]
-        res["valid"] = np.broadcast_to(validity(out)["valid"], np.shape(res["Lambda_1"]))
+        res["valid"] = np.broadcast_to(_valid(out, g), np.shape(res["Lambda_1"]))
     return res
 
 
