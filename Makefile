@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance figures dsmc dsmc-relaxation clean-venv
+.PHONY: all generated run test check-generated bench accuracy maps convergence limits tex resonance figures dsmc dsmc-relaxation clean-venv
 
 all: generated
 
@@ -38,6 +38,12 @@ bench: generated
 
 accuracy: generated
 	$(PY) benchmarks/accuracy.py
+
+# float64 stability maps against 50 digits (docs/figures/float64_map.*) and the root methods
+# of theta and tau0 side by side (docs/accuracy.md), about 30 s
+maps: generated
+	$(PY) benchmarks/float64_maps.py
+	$(PY) benchmarks/root_methods.py
 
 # the paper's limiting closed forms, parsed from its LaTeX, against the model (exit 1 on FAIL)
 limits: generated

@@ -279,18 +279,70 @@ def _zeta_steps(m: _Steps):
     return zeta, m.engine(collision.frequencies()["zeta0"]).xreplace({pos("beta"): beta_}), beta_
 
 
-def _tracer_steps(m: _Steps, t0, zeta0_of_beta, beta_):
+def _elastic_bracket(e, m: _Steps, beta, x, t0):
+    """Rewrite the bracket M (1 + beta)(1 + alpha0) - 2 of zeta0* (2.27), beta = mu/tau0, as
+    -(1 - alpha0) - (1 + alpha0) M0 x/tau0 with x = tau0 - 1 (M (1 + beta) = 1 - M0 x/tau0):
+    the same number, but for a nearly elastic tracer at tau0 near 1 a sum of two small terms
+    instead of the difference of O(1) ones (relative error eps/zeta0*, 5e-4 at 1 - alpha =
+    1e-12, before; docs/accuracy.md)."""
+    if x is None:
+        return e
+    target = sp.expand(m.S["M"] * (1 + beta) * (1 + alpha0) - 2)
+    # 1 - alpha0 as a named step: printed inside a flat sum, "... + alpha0 - 1" would be
+    # evaluated left to right and lose the digits this rewrite is for
+    repl = -m.S["one_m_alpha0"] - (1 + alpha0) * m.M0sym * x / t0
+
+    def hit(z):
+        return z.is_Add and (sp.expand(z - target) == 0 or sp.expand(z + target) == 0)
+
+    out = e.replace(hit, lambda z: repl if sp.expand(z - target) == 0 else -repl)
+    assert out != e, "bracket of 2.27 not found"
+    return out
+
+
+def _in_s0(e, m: _Steps, beta, s0):
+    """Every sum in ``e`` that contains M, rewritten as a polynomial in beta and s0 = 2 -
+    M (1 + beta)(1 + alpha0) (M eliminated; checked to be the same function).  In these
+    variables the collision frequencies of Appendix C lose their cancellations: e.g. the
+    bracket of nu5* is 4 s0^2 - 2 s0 + 1 + 5 beta s0 (> 0), whereas in M and beta it is a
+    difference of O(beta) terms for a heavy tracer (relative error eps beta, 5e-11 at mu =
+    1e4, before; docs/accuracy.md)."""
+    M = m.S["M"]
+    M_of_s = (2 - s0) / ((1 + alpha0) * (1 + beta))
+
+    def rewrite(z):
+        num, den = sp.fraction(sp.together(z.xreplace({M: M_of_s})))
+        return sp.factor(sp.expand(num)) / sp.factor(den)
+
+    out = e.replace(lambda z: z.is_Add and z.has(M), rewrite)
+    back = (out - e).xreplace({s0: 2 - M * (1 + beta) * (1 + alpha0)})
+    assert sp.simplify(back) == 0, "s0 form differs"
+    return out
+
+
+def _tracer_steps(m: _Steps, t0, zeta0_of_beta, beta_, x=None):
     """beta (2.28), zeta0* and beta d zeta0*/d beta at the root tau0, and nu1*..nu6* (b3-b5,
-    b11-b13) from the moment engine (Appendix C is a check)."""
+    b11-b13) from the moment engine (Appendix C is a check).  With ``x`` = tau0 - 1 (a
+    symbol defined before) they are written in s0 = 2 - M (1 + beta)(1 + alpha0), formed
+    without cancellation from x (:func:`_elastic_bracket`, :func:`_in_s0`)."""
     m.define("beta", mu / t0, "2.28", latex=r"\beta", kind=pos)
     beta = m.S["beta"]
-    m.define("zeta0", zeta0_of_beta.subs(beta_, beta), "2.25", latex=r"\zeta_0^*")
-    m.define("beta_dzeta0", (beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta),
+    if x is None:
+        def form(e):
+            return e
+    else:
+        s0 = m.define("s0", -_elastic_bracket(m.S["M"] * (1 + beta) * (1 + alpha0) - 2, m, beta, x, t0),
+                      latex="s_0", doc="2 - M (1 + beta)(1 + alpha0), the bracket of 2.27")
+
+        def form(e):
+            return _in_s0(e, m, beta, s0)
+    m.define("zeta0", form(zeta0_of_beta.subs(beta_, beta)), "2.25", latex=r"\zeta_0^*")
+    m.define("beta_dzeta0", form((beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta)),
              latex=r"\beta\partial_\beta\zeta_0^*")
     fr = collision.frequencies()
     labels = {"nu1": "b3", "nu2": "b4", "nu3": "b5", "nu4": "b11", "nu5": "b12", "nu6": "b13"}
     for k in labels:
-        m.define(k, m.engine(fr[k]), labels[k], latex=rf"\nu_{k[-1]}^*")
+        m.define(k, form(m.engine(fr[k])), labels[k], latex=rf"\nu_{k[-1]}^*")
 
 
 def _source_terms(m: _Steps, th_Dth, phiDph):
@@ -346,24 +398,31 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     th = define("theta", 1 / (1 + u) ** 2, "2.18", latex=r"\theta", kind=pos)
     gamma = define("gamma", lam_ / sp.sqrt(th), latex=r"\gamma^*", kind=pos)
 
-    # --- steady state of the tracer (2.27, 2.29)
+    # --- steady state of the tracer (2.27, 2.29), solved for x = tau0 - 1: zeta0* vanishes
+    # for an elastic tracer at tau0 = 1 and is formed from x without cancellation
+    # (_elastic_bracket); 1/theta - 1 = u (u + 2) likewise.
     t0 = pos("tau0")
+    x = real("tau0_m1")
+    define("one_m_alpha0", 1 - alpha0, latex=r"1-\alpha_0")
     gamma0_ = lam0 / sp.sqrt(th)
     c = M * (1 + alpha0) / 2
     steps.append(
         Root(
-            t0,
+            x,
             # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta): convex and increasing in tau0
             # at the root (docs/steady_state.md); its unique positive root is physical.
-            t0 * zeta0_of_beta.subs(beta_, mu / t0) + 2 * gamma0_ * (t0 - 1 / th),
-            sp.Max(1 / th, c * mu / (1 - c)),
-            doc="the temperature ratio T0/T",
+            ((1 + x) * _elastic_bracket(zeta0_of_beta, m, beta_, x, 1 + x) + 2 * gamma0_ * (x - u * (u + 2)))
+            .subs(beta_, mu / (1 + x)),
+            # max(1/theta, c mu/(1 - c)) - 1, with c (1 + mu) = (1 + alpha0)/2 and 1 - c = M0 + M (1 - alpha0)/2
+            sp.Max(u * (u + 2), -(1 - alpha0) / (2 * (M0 + M * (1 - alpha0) / 2))),
+            doc="tau0 - 1, tau0 = T0/T the temperature ratio",
             label="2.29",
-            latex=r"\tau_0",
+            latex=r"\tau_0 - 1",
         )
     )
+    define("tau0", 1 + x, "2.29", latex=r"\tau_0", kind=pos)
     gamma0 = define("gamma0", lam0 / sp.sqrt(th), latex=r"\gamma_0^*", kind=pos)
-    _tracer_steps(m, t0, zeta0_of_beta, beta_)
+    _tracer_steps(m, t0, zeta0_of_beta, beta_, x)
     zeta0, beta_dzeta0 = S["zeta0"], S["beta_dzeta0"]
     nu1, nu2, nu3, nu4, nu5, nu6 = (S[f"nu{i}"] for i in range(1, 7))
 
@@ -643,7 +702,7 @@ def dilute_elastic_scene() -> Scene:
     return restrict(base, "limits_dilute_elastic_d3",
                     "Dilute elastic limit (alpha = alpha0 = 1, phi -> 0 at fixed lambda), d = 3: theta = tau0 = 1;\n"
                     "gamma* = lam, gamma0* = (omega/mu) lam.  4.18 (corrected, E4) and 4.19 in closed form.",
-                    {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, tau0: 1})
+                    {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, real("tau0_m1"): 0})
 
 
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
@@ -655,7 +714,7 @@ def dilute_equivalent_scene() -> Scene:
     return restrict(base, "limits_dilute_equivalent_d3",
                     "Dilute limit for a mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha), d = 3:\n"
                     "tau0 = 1, gamma0* = gamma*; 4.16 and 4.17 in closed form.",
-                    {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})
+                    {mu: 1, omega: 1, alpha0: alpha}, {real("tau0_m1"): 0})
 
 
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
@@ -667,7 +726,7 @@ def elastic_scene() -> Scene:
     return restrict(general_scene(), "limits_elastic_d3",
                     "Elastic suspension at finite density (alpha = alpha0 = 1), d = 3: theta = tau0 = 1;\n"
                     "Delta_theta0 finite.",
-                    {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, tau0: 1})
+                    {alpha: 1, alpha0: 1}, {pos("u_theta"): 0, real("tau0_m1"): 0})
 
 
 def equivalent_scene() -> Scene:
@@ -678,7 +737,7 @@ def equivalent_scene() -> Scene:
     return restrict(general_scene(), "limits_equivalent_d3",
                     "Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha), d = 3:\n"
                     "tau0 = 1; D^T* = D_U* = 0 and D0* = -D* (4.15, Sec. VIII A).",
-                    {mu: 1, omega: 1, alpha0: alpha}, {tau0: 1})
+                    {mu: 1, omega: 1, alpha0: alpha}, {real("tau0_m1"): 0})
 
 
 COEFFICIENTS = ["D0_1", "D0_2", "D_1", "D_2", "DT_1", "DT_2", "DU_1", "DU_2"]

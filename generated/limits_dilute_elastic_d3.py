@@ -56,7 +56,7 @@ from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_elastic_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 313  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 238  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -82,76 +82,66 @@ def evaluate(mu, omega, lam):
     M0 = _c0_1*mu
     _c0_2 = mu**(-1.0)
     lambda0 = _c0_2*lam*omega  # 3.10b
-    _c0_3 = numpy.sqrt(_c0_0)
-    _c0_4 = _c0_3**(-1.0)
-    _c0_5 = M*mu
-    _c0_6 = 2*_c0_5
-    _c0_7 = M + _c0_5 - 1
-    _c0_8 = numpy.sqrt(numpy.pi)
-    _c0_9 = _c0_8*(omega + 1)**2
-    _c0_10 = M*_c0_9/numpy.sqrt(mu)
-    _c0_11 = (2/3)*_c0_10
-    beta_dzeta0 = _c0_11*_c0_4*(-_c0_0*_c0_6 + _c0_0*_c0_7 - _c0_7*mu)
-    nu1 = _c0_11*_c0_3  # b3
-    _c0_12 = (1/3)*_c0_4
-    nu2 = _c0_10*_c0_12  # b4
-    _c0_13 = M**2
-    _c0_14 = _c0_13*_c0_9*mu**(5/2)/M0
-    nu3 = -_c0_12*_c0_14  # b5
-    _c0_15 = _c0_0**(-3/2)
-    _c0_16 = 48*_c0_13
-    _c0_17 = mu**2
-    _c0_18 = M*_c0_17
-    _c0_19 = _c0_13*mu
-    nu4 = (1/15)*_c0_10*_c0_15*(-84*M + _c0_16*_c0_17 + _c0_16 + 30*_c0_17 - 66*_c0_18 + 96*_c0_19 - 150*_c0_5 + 82*mu + 49)  # b11
-    _c0_20 = 16*_c0_13
-    nu5 = (2/15)*_c0_10*_c0_4*(-28*M + _c0_17*_c0_20 - 10*_c0_18 + 32*_c0_19 + _c0_20 - 38*_c0_5 + 10*mu + 13)  # b12
-    nu6 = -1/5*_c0_14*_c0_15*(2*M + _c0_6 - 1)*(8*M + 8*_c0_5 + 1)  # b13
-    _c0_21 = -lam + lambda0
-    _c0_22 = 2*lam
-    _c0_23 = beta_dzeta0 - 2*lambda0
-    Delta_theta0 = 2*_c0_21/(_c0_22 + _c0_23)  # d4
-    relax_A = -_c0_22
-    relax_C = _c0_23
+    _c0_3 = numpy.sqrt(mu)
+    _c0_4 = numpy.sqrt(numpy.pi)
+    _c0_5 = _c0_4*(omega + 1)**2
+    _c0_6 = _c0_5/_c0_0**(3/2)
+    beta_dzeta0 = -4/3*_c0_3*_c0_6
+    _c0_7 = numpy.sqrt(_c0_0)
+    _c0_8 = M/_c0_3
+    _c0_9 = _c0_5*_c0_8
+    nu1 = (2/3)*_c0_7*_c0_9  # b3
+    _c0_10 = _c0_7**(-1.0)
+    _c0_11 = _c0_10*_c0_9
+    nu2 = (1/3)*_c0_11  # b4
+    _c0_12 = M**2*mu**(5/2)/M0
+    nu3 = -1/3*_c0_10*_c0_12*_c0_5  # b5
+    nu4 = (1/15)*_c0_6*_c0_8*(30*mu**2 + 16*mu + 13)  # b11
+    nu5 = (2/15)*_c0_11  # b12
+    nu6 = -9/5*_c0_12*_c0_6  # b13
+    _c0_13 = -lam + lambda0
+    _c0_14 = 2*lam
+    _c0_15 = beta_dzeta0 - 2*lambda0
+    Delta_theta0 = 2*_c0_13/(_c0_14 + _c0_15)  # d4
+    relax_A = -_c0_14
+    relax_C = _c0_15
     relax_ratio = relax_C/relax_A
-    _c0_24 = numpy.sqrt(2)
-    a_star = 15/(16*_c0_24*_c0_8 + 15*lam)  # a5
+    _c0_16 = numpy.sqrt(2)
+    a_star = 15/(16*_c0_16*_c0_4 + 15*lam)  # a5
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
-    shift_T = _c0_22
-    _c0_25 = -mu
-    X1 = Delta_theta0 - _c0_2 + _c0_25 + _c0_2/M  # b16
-    X2 = _c0_5*(Delta_theta0*_c0_5 - M + 1)/M0**2  # b17
-    _c0_26 = L11 - shift_T
-    DT_1 = X1/_c0_26  # 4.11
-    _c0_27 = nu2*nu5
-    _c0_28 = L11*L22
-    _c0_29 = L11*shift_T + L22*shift_T + _c0_27 - _c0_28 - shift_T**2
-    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/_c0_29  # b18
-    _c0_30 = L11**(-1.0)
-    D0_1 = _c0_30  # 4.12
-    _c0_31 = -_c0_27 + _c0_28
-    _c0_32 = L22/_c0_31
-    D0_2 = _c0_32  # b20
-    DU_1 = _c0_21*_c0_30  # 4.14
-    DU_2 = _c0_21*_c0_32  # b25
-    Y1_1 = _c0_25  # b21
-    D_1 = Y1_1*_c0_30  # 4.13
-    D_2 = Y1_1*_c0_32  # b22
-    detT_1 = _c0_26
-    detT_2 = -_c0_29
-    det0_2 = _c0_31
-    _c0_33 = (1/4)*_c0_2*_c0_24
-    decay_1 = D0_1*_c0_33  # 6.7
-    decay_2 = D0_2*_c0_33  # 6.7
-    _c0_34 = D0_1**(-1.0)
-    _c0_35 = D0_1 + D_1
-    Lambda_1 = _c0_34*(DT_1 - _c0_35)  # 8.3
-    Lambda_g_1 = -_c0_34*_c0_35  # 8.3
-    _c0_36 = D0_2**(-1.0)
-    _c0_37 = D0_2 + D_2
-    Lambda_2 = _c0_36*(DT_2 - _c0_37)  # 8.3
-    Lambda_g_2 = -_c0_36*_c0_37  # 8.3
+    shift_T = _c0_14
+    _c0_17 = -mu
+    X1 = Delta_theta0 + _c0_17 - _c0_2 + _c0_2/M  # b16
+    _c0_18 = M*mu
+    X2 = _c0_18*(Delta_theta0*_c0_18 - M + 1)/M0**2  # b17
+    _c0_19 = L11 - shift_T
+    DT_1 = X1/_c0_19  # 4.11
+    _c0_20 = nu2*nu5
+    _c0_21 = L11*L22
+    _c0_22 = L11*shift_T + L22*shift_T + _c0_20 - _c0_21 - shift_T**2
+    DT_2 = (-L22*X1 + L22*a_star*nu3 + X1*shift_T + X2*nu2 - a_star*nu2*nu6 - a_star*nu3*shift_T)/_c0_22  # b18
+    _c0_23 = L11**(-1.0)
+    D0_1 = _c0_23  # 4.12
+    _c0_24 = -_c0_20 + _c0_21
+    _c0_25 = L22/_c0_24
+    D0_2 = _c0_25  # b20
+    DU_1 = _c0_13*_c0_23  # 4.14
+    DU_2 = _c0_13*_c0_25  # b25
+    Y1_1 = _c0_17  # b21
+    D_1 = Y1_1*_c0_23  # 4.13
+    D_2 = Y1_1*_c0_25  # b22
+    detT_1 = _c0_19
+    detT_2 = -_c0_22
+    det0_2 = _c0_24
+    _c0_26 = (1/4)*_c0_16*_c0_2
+    decay_1 = D0_1*_c0_26  # 6.7
+    decay_2 = D0_2*_c0_26  # 6.7
+    _c0_27 = D0_1**(-1.0)
+    _c0_28 = D0_1 + D_1
+    Lambda_1 = _c0_27*(DT_1 - _c0_28)  # 8.3
+    Lambda_g_1 = -_c0_27*_c0_28  # 8.3
+    Lambda_2 = (-D0_2 + DT_2 - D_2)/D0_2  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -185,7 +175,7 @@ def evaluate(mu, omega, lam):
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
-        'Lambda_g_2': Lambda_g_2,
+        'Lambda_g_2': Lambda_g_1,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 

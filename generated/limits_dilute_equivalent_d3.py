@@ -55,7 +55,7 @@ from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_equivalent_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 238  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 240  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -83,23 +83,24 @@ def evaluate(alpha, lam):
     theta = (u_theta + 1)**(-2.0)  # 2.18
     _c1_0 = lam/numpy.sqrt(theta)
     gamma = _c1_0
-    _c1_1 = alpha + 1
-    _c1_2 = numpy.sqrt(2)
-    _c1_3 = numpy.sqrt(numpy.pi)*_c1_2
-    _c1_4 = _c1_1*_c1_3
-    _c1_5 = (1/6)*_c1_4
-    beta_dzeta0 = _c1_5*(-alpha - 3)
-    nu1 = (2/3)*_c1_4  # b3
-    nu2 = _c1_5  # b4
-    nu3 = -1/6*_c1_1*_c1_3  # b5
-    _c1_6 = alpha**2
-    nu4 = (1/60)*_c1_4*(12*_c1_6 - 51*alpha + 98)  # b11
-    nu5 = (1/15)*_c1_4*(4*_c1_6 - 11*alpha + 8)  # b12
-    nu6 = -1/20*_c1_4*alpha*(4*alpha + 5)  # b13
+    one_m_alpha0 = 1 - alpha
+    _c1_1 = numpy.sqrt(2)
+    _c1_2 = numpy.sqrt(numpy.pi)*_c1_1
+    _c1_3 = (1/6)*_c1_2
+    beta_dzeta0 = -_c1_3*(one_m_alpha0 - 4)*(one_m_alpha0 - 2)
+    _c1_4 = alpha + 1
+    _c1_5 = _c1_2*_c1_4
+    nu1 = (2/3)*_c1_5  # b3
+    nu2 = (1/6)*_c1_5  # b4
+    nu3 = -_c1_3*_c1_4  # b5
+    _c1_6 = one_m_alpha0**2
+    nu4 = (1/60)*_c1_5*(12*_c1_6 + 27*one_m_alpha0 + 59)  # b11
+    nu5 = (1/15)*_c1_5*(4*_c1_6 + 3*one_m_alpha0 + 1)  # b12
+    nu6 = -1/20*_c1_5*(one_m_alpha0 - 1)*(4*one_m_alpha0 - 9)  # b13
     relax_A = lam*(theta - 3)/theta**(3/2)
     relax_C = -2*_c1_0 + beta_dzeta0 - zeta
     relax_ratio = relax_C/relax_A
-    nu_kappa = -1/30*_c1_4*(33*alpha - 49)  # a7
+    nu_kappa = -1/30*_c1_5*(33*alpha - 49)  # a7
     _c1_7 = 2*gamma
     a_star = 2/(_c1_7 + 2*nu_kappa - 3*zeta)  # a5
     _c1_8 = 3*gamma
@@ -130,7 +131,7 @@ def evaluate(alpha, lam):
     detT_1 = _c1_16
     detT_2 = -_c1_14
     det0_2 = _c1_18
-    _c1_20 = (1/4)*_c1_2
+    _c1_20 = (1/4)*_c1_1
     decay_1 = D0_1*_c1_20  # 6.7
     decay_2 = D0_2*_c1_20  # 6.7
     _c1_21 = D0_2**(-1.0)

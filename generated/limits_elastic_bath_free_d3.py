@@ -55,7 +55,7 @@ from ._runtime import _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_elastic_bath_free_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 231  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 172  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -83,48 +83,36 @@ def evaluate(mu, omega):
     _c0_5 = M*_c0_4/numpy.sqrt(mu)
     nu1 = (2/3)*_c0_2*_c0_5  # b3
     _c0_6 = _c0_2**(-1.0)
-    _c0_7 = (1/3)*_c0_6
-    nu2 = _c0_5*_c0_7  # b4
-    _c0_8 = M**2
-    _c0_9 = _c0_4*_c0_8*mu**(5/2)/M0
-    nu3 = -_c0_7*_c0_9  # b5
-    _c0_10 = _c0_0**(-3/2)
-    _c0_11 = M*mu
-    _c0_12 = 48*_c0_8
-    _c0_13 = mu**2
-    _c0_14 = M*_c0_13
-    _c0_15 = _c0_8*mu
-    nu4 = (1/15)*_c0_10*_c0_5*(-84*M - 150*_c0_11 + _c0_12*_c0_13 + _c0_12 + 30*_c0_13 - 66*_c0_14 + 96*_c0_15 + 82*mu + 49)  # b11
-    _c0_16 = 16*_c0_8
-    nu5 = (2/15)*_c0_5*_c0_6*(-28*M - 38*_c0_11 + _c0_13*_c0_16 - 10*_c0_14 + 32*_c0_15 + _c0_16 + 10*mu + 13)  # b12
-    _c0_17 = 8*M
-    _c0_18 = 2*M
-    nu6 = -1/5*_c0_10*_c0_9*(_c0_17*mu + _c0_17 + 1)*(_c0_18*mu + _c0_18 - 1)  # b13
-    _c0_19 = mu**(-1.0)
-    X1 = -_c0_19 - mu + _c0_19/M  # b16
-    X2 = _c0_11*(1 - M)/M0**2  # b17
-    _c0_20 = nu1**(-1.0)
-    DT_1 = X1*_c0_20  # 4.11
-    _c0_21 = nu1*nu4 - nu2*nu5
-    _c0_22 = _c0_21**(-1.0)
-    _c0_23 = numpy.sqrt(2)
-    _c0_24 = 15*_c0_23
-    DT_2 = (1/32)*_c0_22*(_c0_24*nu2*nu6 - _c0_24*nu3*nu4 + 32*_c0_3*(X1*nu4 - X2*nu2))/_c0_3  # b18
-    D0_1 = _c0_20  # 4.12
-    _c0_25 = _c0_22*nu4
-    D0_2 = _c0_25  # b20
+    _c0_7 = _c0_5*_c0_6
+    nu2 = (1/3)*_c0_7  # b4
+    _c0_8 = M**2*_c0_4*mu**(5/2)/M0
+    nu3 = -1/3*_c0_6*_c0_8  # b5
+    _c0_9 = _c0_0**(-3/2)
+    nu4 = (1/15)*_c0_5*_c0_9*(30*mu**2 + 16*mu + 13)  # b11
+    nu5 = (2/15)*_c0_7  # b12
+    nu6 = -9/5*_c0_8*_c0_9  # b13
+    _c0_10 = mu**(-1.0)
+    X1 = -_c0_10 - mu + _c0_10/M  # b16
+    X2 = M*mu*(1 - M)/M0**2  # b17
+    _c0_11 = nu1**(-1.0)
+    DT_1 = X1*_c0_11  # 4.11
+    _c0_12 = nu1*nu4 - nu2*nu5
+    _c0_13 = _c0_12**(-1.0)
+    _c0_14 = numpy.sqrt(2)
+    _c0_15 = 15*_c0_14
+    DT_2 = (1/32)*_c0_13*(_c0_15*nu2*nu6 - _c0_15*nu3*nu4 + 32*_c0_3*(X1*nu4 - X2*nu2))/_c0_3  # b18
+    D0_1 = _c0_11  # 4.12
+    _c0_16 = _c0_13*nu4
+    D0_2 = _c0_16  # b20
     Y1_1 = -mu  # b21
-    D_1 = Y1_1*_c0_20  # 4.13
-    D_2 = Y1_1*_c0_25  # b22
-    detT_2 = _c0_21
-    _c0_26 = (1/4)*_c0_19*_c0_23
-    decay_1 = D0_1*_c0_26  # 6.7
-    decay_2 = D0_2*_c0_26  # 6.7
+    D_1 = Y1_1*_c0_11  # 4.13
+    D_2 = Y1_1*_c0_16  # b22
+    detT_2 = _c0_12
+    _c0_17 = (1/4)*_c0_10*_c0_14
+    decay_1 = D0_1*_c0_17  # 6.7
+    decay_2 = D0_2*_c0_17  # 6.7
     Lambda_g_1 = (-D0_1 - D_1)/D0_1  # 8.3
-    _c0_27 = D0_2**(-1.0)
-    _c0_28 = D0_2 + D_2
-    Lambda_2 = _c0_27*(DT_2 - _c0_28)  # 8.3
-    Lambda_g_2 = -_c0_27*_c0_28  # 8.3
+    Lambda_2 = (-D0_2 + DT_2 - D_2)/D0_2  # 8.3
     _out = {
         'theta': 1,
         'tau0': 1,
@@ -157,7 +145,7 @@ def evaluate(mu, omega):
         'Lambda_1': 0,
         'Lambda_g_1': Lambda_g_1,
         'Lambda_2': Lambda_2,
-        'Lambda_g_2': Lambda_g_2,
+        'Lambda_g_2': Lambda_g_1,
     }
     return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 

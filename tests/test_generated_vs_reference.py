@@ -13,22 +13,15 @@ import sonine_gen
 from sonine_gen import reference as ref_mod
 from sonine_gen.generated import tracer_d3, tracer_dilute_d3
 
-from _tolerance import error
+from sonine_gen import accuracy
+from sonine_gen.accuracy import error
 from conftest import EXTRA_KEYS, KEYS
 
 TOL = 1e-11
 
 
 def _reference_arrays(points: dict, dilute=False) -> dict:
-    n = len(next(iter(points.values())))
-    rows = []
-    for i in range(n):
-        p = {k: float(v[i]) for k, v in points.items()}
-        if dilute:
-            rows.append(ref_mod.reference(p["mu"], p["omega"], p["alpha"], p["alpha0"], lam=p["lam"]))
-        else:
-            rows.append(ref_mod.reference(**p))
-    return {k: np.array([float(r[k]) for r in rows]) for k in KEYS}
+    return accuracy.reference_arrays(points)  # with the internals the error measure needs
 
 
 def _mu_pstar(points, dilute=False):

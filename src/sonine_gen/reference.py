@@ -118,6 +118,8 @@ def collision_frequencies(beta, tau0, mu, omega, alpha0, c0):
         "nu4": pre / (d + 2) * M * (1 + a0) * (b / (1 + b)) ** mp.mpf(1.5) * (A - (d + 2) * (1 + b) / b * B),
         "nu5": 2 * pre / (d + 2) * M * (1 + a0) * mp.sqrt(b / (1 + b)) * B,
         "nu6": -pre / (d + 2) * M**2 / M0 * (1 + a0) * (b / (1 + b)) ** mp.mpf(1.5) * (C + (d + 2) * (1 + b) * Dc),
+        # nu6* changes sign: the size of its two terms (error measure, sonine_gen.accuracy)
+        "nu6_scale": pre / (d + 2) * M**2 / M0 * (1 + a0) * (b / (1 + b)) ** mp.mpf(1.5) * (abs(C) + (d + 2) * (1 + b) * abs(Dc)),
     }
 
 
