@@ -44,6 +44,27 @@ def _prepare(params, args):
     return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
 
 
+#: points per block of the chunked evaluation: the ~1000 temporaries of a block then stay in
+#: the CPU caches (8192 float64 = 64 kB each); whole 10^6-point arrays ran 3-5x slower
+#: (issue 7, docs/performance.md)
+CHUNK = 8192
+
+
+def _chunked(block, args, shape, keys, chunk=CHUNK):
+    """Evaluate ``block`` (the scene's formulas on 1-d arrays) over the broadcast inputs
+    ``args`` in blocks of ``chunk`` points and assemble the outputs in ``shape``.  Every
+    operation is elementwise and the roots stop per element, so the result does not depend
+    on the chunk size (bit for bit)."""
+    flat = [numpy.ravel(a) for a in args]
+    n = flat[0].size
+    out = {k: numpy.empty(n) for k in keys}
+    for i in range(0, n, chunk):
+        part = block(*(f[i:i + chunk] for f in flat))
+        for k in keys:
+            out[k][i:i + chunk] = part[k]
+    return {k: v.reshape(shape) for k, v in out.items()}
+
+
 def _monotone_newton(fun, x, maxiter=200):
     """Newton's method for f(x) = 0 from a start to the right of the root of a function
     that is convex and increasing there: the iterates decrease monotonically to the root.

@@ -51,7 +51,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_equivalent_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
@@ -68,11 +68,15 @@ def evaluate(alpha, lam):
     """All outputs of the scene 'limits_dilute_equivalent_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'alpha': alpha, 'lam': lam})
-    alpha = _args['alpha']
-    lam = _args['lam']
+    return _chunked(_block, [_args[a] for a in ('alpha', 'lam')], _shape, OUTPUT_KEYS)
+
+
+def _block(alpha, lam):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(1 - alpha**2)  # 2.17
     eps = (1/2)*zeta/lam  # 2.20.1
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
@@ -138,7 +142,7 @@ def evaluate(alpha, lam):
     _c1_22 = D0_2 + D_2
     Lambda_2 = _c1_21*(DT_2 - _c1_22)  # 8.3
     Lambda_g_2 = -_c1_21*_c1_22  # 8.3
-    _out = {
+    return {
         'theta': theta,
         'tau0': 1,
         'gamma': gamma,
@@ -173,7 +177,6 @@ def evaluate(alpha, lam):
         'Lambda_2': Lambda_2,
         'Lambda_g_2': Lambda_g_2,
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def theta(alpha, lam):

@@ -51,7 +51,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_elastic_bath_free_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
@@ -68,11 +68,15 @@ def evaluate(mu, omega):
     """All outputs of the scene 'limits_elastic_bath_free_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega})
-    mu = _args['mu']
-    omega = _args['omega']
+    return _chunked(_block, [_args[a] for a in ('mu', 'omega')], _shape, OUTPUT_KEYS)
+
+
+def _block(mu, omega):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = mu + 1
     _c0_1 = _c0_0**(-1.0)
     M = _c0_1
@@ -113,7 +117,7 @@ def evaluate(mu, omega):
     decay_2 = D0_2*_c0_17  # 6.7
     Lambda_g_1 = (-D0_1 - D_1)/D0_1  # 8.3
     Lambda_2 = (-D0_2 + DT_2 - D_2)/D0_2  # 8.3
-    _out = {
+    return {
         'theta': 1,
         'tau0': 1,
         'gamma': 0,
@@ -147,7 +151,6 @@ def evaluate(mu, omega):
         'Lambda_2': Lambda_2,
         'Lambda_g_2': Lambda_g_1,
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def theta(mu, omega):

@@ -52,7 +52,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_equivalent_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
@@ -70,12 +70,15 @@ def evaluate(alpha, phi, tex):
     """All outputs of the scene 'limits_equivalent_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'alpha': alpha, 'phi': phi, 'tex': tex})
-    alpha = _args['alpha']
-    phi = _args['phi']
-    tex = _args['tex']
+    return _chunked(_block, [_args[a] for a in ('alpha', 'phi', 'tex')], _shape, OUTPUT_KEYS)
+
+
+def _block(alpha, phi, tex):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = phi - 2
     _c0_1 = phi - 1
     _c0_2 = _c0_1**3
@@ -171,7 +174,7 @@ def evaluate(alpha, phi, tex):
     _c1_26 = 1/(D0_2*dpstar)
     Lambda_2 = _c1_26*(DT_2*dpstar - _c1_25*pstar)  # 8.3
     Lambda_g_2 = -_c1_25*_c1_26  # 8.3
-    _out = {
+    return {
         'theta': theta,
         'tau0': 1,
         'gamma': gamma,
@@ -206,7 +209,6 @@ def evaluate(alpha, phi, tex):
         'Lambda_2': Lambda_2,
         'Lambda_g_2': Lambda_g_2,
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def theta(alpha, phi, tex):

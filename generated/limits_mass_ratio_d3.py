@@ -36,7 +36,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_mass_ratio_d3'
 OUTPUT_KEYS = ('D0_1_lorentz', 'D0_2_lorentz', 'D_1_lorentz', 'D_2_lorentz', 'DT_1_lorentz', 'DT_2_lorentz', 'DU_1_lorentz', 'DU_2_lorentz', 'D0_1_brownian', 'D0_2_brownian', 'D_1_brownian', 'D_2_brownian', 'DT_1_brownian', 'DT_2_brownian', 'DU_1_brownian', 'DU_2_brownian')
@@ -55,13 +55,15 @@ def evaluate(mu, omega, phi, tex):
     """All outputs of the scene 'limits_mass_ratio_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'phi': phi, 'tex': tex})
-    mu = _args['mu']
-    omega = _args['omega']
-    phi = _args['phi']
-    tex = _args['tex']
+    return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'phi', 'tex')], _shape, OUTPUT_KEYS)
+
+
+def _block(mu, omega, phi, tex):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = omega + 1
     _c0_1 = _c0_0**2
     _c0_2 = phi - 1
@@ -91,7 +93,7 @@ def evaluate(mu, omega, phi, tex):
     phi_dmu0 = phi*(-6*_c0_10 + _c0_14*_c0_6 - _c0_14 + _c0_15*_c0_18 - 2*_c0_16*_c0_18 + _c0_16*_c0_19 - _c0_16 + _c0_17*_c0_5 + _c0_17 + _c0_18*_c0_20 + _c0_18 + _c0_19 + _c0_20 - 9*_c0_7 + 1)/(-_c0_15 - 4*_c0_16 + 6*_c0_5 + phi**4 + 1)  # 5.3
     lambda_ = (1/12)*numpy.sqrt(2)*numpy.pi*R/(phi*numpy.sqrt(tex))  # 2.20
     shift_T = 2*lambda_
-    _out = {
+    return {
         'D0_1_lorentz': R*mu/(R0*lambda_*omega),
         'D0_2_lorentz': R*mu/(R0*lambda_*omega),
         'D_1_lorentz': R*mu*phi_dmu0/(R0*lambda_*omega),
@@ -109,7 +111,6 @@ def evaluate(mu, omega, phi, tex):
         'DU_1_brownian': -3*R*lambda_*mu/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
         'DU_2_brownian': -3*R*lambda_*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def D0_1_lorentz(mu, omega, phi, tex):

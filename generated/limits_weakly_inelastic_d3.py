@@ -28,7 +28,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_weakly_inelastic_d3'
 OUTPUT_KEYS = ('theta', 'theta_slope', 'D0_1', 'D0_1_slope', 'D0_2', 'D0_2_slope', 'D_1', 'D_1_slope', 'D_2', 'D_2_slope')
@@ -45,12 +45,16 @@ def evaluate(alpha, lam):
     """All outputs of the scene 'limits_weakly_inelastic_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'alpha': alpha, 'lam': lam})
-    alpha = _args['alpha']
-    lam = _args['lam']
-    _out = {
+    return _chunked(_block, [_args[a] for a in ('alpha', 'lam')], _shape, OUTPUT_KEYS)
+
+
+def _block(alpha, lam):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
+    return {
         'theta': 1 + (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(alpha - 1)/lam,
         'theta_slope': (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)/lam,
         'D0_1': -3*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(alpha - 1)/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi))**2 + 3/(3*lam + 4*numpy.sqrt(2)*numpy.sqrt(numpy.pi)),
@@ -62,7 +66,6 @@ def evaluate(alpha, lam):
         'D_2': 6*(alpha - 1)*(123018750*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**6 + 740846250*numpy.pi*lam**5 + 209010375*numpy.sqrt(2)*numpy.pi**(3/2)*lam**4 - 2110868775*numpy.pi**2*lam**3 - 2208905640*numpy.sqrt(2)*numpy.pi**(5/2)*lam**2 - 1536695808*numpy.pi**3*lam - 176156672*numpy.sqrt(2)*numpy.pi**(7/2))/(2214337500*lam**8 + 13359836250*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**7 + 55592993250*numpy.pi*lam**6 + 28756820475*numpy.sqrt(2)*numpy.pi**(3/2)*lam**5 - 125820118800*numpy.pi**2*lam**4 - 232475128704*numpy.sqrt(2)*numpy.pi**(5/2)*lam**3 - 322679052288*numpy.pi**3*lam**2 - 104003469312*numpy.sqrt(2)*numpy.pi**(7/2)*lam - 25573720064*numpy.pi**4) + 3*(-90*lam - 59*numpy.sqrt(2)*numpy.sqrt(numpy.pi))/(270*lam**2 + 537*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam + 464*numpy.pi),
         'D_2_slope': 6*(123018750*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**6 + 740846250*numpy.pi*lam**5 + 209010375*numpy.sqrt(2)*numpy.pi**(3/2)*lam**4 - 2110868775*numpy.pi**2*lam**3 - 2208905640*numpy.sqrt(2)*numpy.pi**(5/2)*lam**2 - 1536695808*numpy.pi**3*lam - 176156672*numpy.sqrt(2)*numpy.pi**(7/2))/(2214337500*lam**8 + 13359836250*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*lam**7 + 55592993250*numpy.pi*lam**6 + 28756820475*numpy.sqrt(2)*numpy.pi**(3/2)*lam**5 - 125820118800*numpy.pi**2*lam**4 - 232475128704*numpy.sqrt(2)*numpy.pi**(5/2)*lam**3 - 322679052288*numpy.pi**3*lam**2 - 104003469312*numpy.sqrt(2)*numpy.pi**(7/2)*lam - 25573720064*numpy.pi**4),
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def theta(alpha, lam):

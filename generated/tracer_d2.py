@@ -52,7 +52,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_d2'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar')
@@ -74,16 +74,15 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
     """All outputs of the scene 'tracer_d2' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'lam': lam, 'lam0': lam0})
-    mu = _args['mu']
-    omega = _args['omega']
-    alpha = _args['alpha']
-    alpha0 = _args['alpha0']
-    phi = _args['phi']
-    lam = _args['lam']
-    lam0 = _args['lam0']
+    return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'alpha', 'alpha0', 'phi', 'lam', 'lam0')], _shape, OUTPUT_KEYS)
+
+
+def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = (mu + 1)**(-1.0)
     M = _c0_0
     M0 = _c0_0*mu
@@ -204,7 +203,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
     _c2_45 = (1/4)*_c2_29/mu
     decay_1 = D0_1*_c2_45  # 6.7
     decay_2 = D0_2*_c2_45  # 6.7
-    _out = {
+    return {
         'theta': theta,
         'tau0': tau0,
         'gamma': gamma,
@@ -231,7 +230,6 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
         'decay_2': decay_2,
         'pstar': pstar,
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def theta(mu, omega, alpha, alpha0, phi, lam, lam0):

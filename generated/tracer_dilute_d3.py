@@ -58,7 +58,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dilute_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
@@ -78,14 +78,15 @@ def evaluate(mu, omega, alpha, alpha0, lam):
     """All outputs of the scene 'tracer_dilute_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'lam': lam})
-    mu = _args['mu']
-    omega = _args['omega']
-    alpha = _args['alpha']
-    alpha0 = _args['alpha0']
-    lam = _args['lam']
+    return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'alpha', 'alpha0', 'lam')], _shape, OUTPUT_KEYS)
+
+
+def _block(mu, omega, alpha, alpha0, lam):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = (mu + 1)**(-1.0)
     M = _c0_0
     M0 = _c0_0*mu
@@ -220,7 +221,7 @@ def evaluate(mu, omega, alpha, alpha0, lam):
     _c2_52 = D0_2 + D_2
     Lambda_2 = _c2_51*(DT_2 - _c2_52)  # 8.3
     Lambda_g_2 = -_c2_51*_c2_52  # 8.3
-    _out = {
+    return {
         'theta': theta,
         'tau0': tau0,
         'gamma': gamma,
@@ -255,7 +256,6 @@ def evaluate(mu, omega, alpha, alpha0, lam):
         'Lambda_2': Lambda_2,
         'Lambda_g_2': Lambda_g_2,
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def theta(mu, omega, alpha, alpha0, lam):

@@ -39,7 +39,7 @@ Outputs of :func:`evaluate` (dict of float64 arrays):
 
 import numpy
 
-from ._runtime import _monotone_newton, _prepare  # noqa: F401
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dry_d3'
 OUTPUT_KEYS = ('tau0', 'zeta', 'zeta0', 'nu1', 'D0_1', 'D_1', 'DT_1', 'Phi', 'detT_1', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1')
@@ -59,14 +59,15 @@ def evaluate(mu, omega, alpha, alpha0, phi):
     """All outputs of the scene 'tracer_dry_d3' at the given parameters (numpy broadcasting).
 
     Raises ValueError naming the parameter when an input is outside its valid range,
-    is NaN, or when the shapes do not broadcast.
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
     """
     _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi})
-    mu = _args['mu']
-    omega = _args['omega']
-    alpha = _args['alpha']
-    alpha0 = _args['alpha0']
-    phi = _args['phi']
+    return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'alpha', 'alpha0', 'phi')], _shape, OUTPUT_KEYS)
+
+
+def _block(mu, omega, alpha, alpha0, phi):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = (mu + 1)**(-1.0)
     M = _c0_0
     M0 = _c0_0*mu
@@ -151,7 +152,7 @@ def evaluate(mu, omega, alpha, alpha0, phi):
     _c1_16 = 1/(D0_1*dpstar)
     Lambda_1 = _c1_16*(DT_1*dpstar - _c1_15*pstar)  # 8.3
     Lambda_g_1 = -_c1_15*_c1_16  # 8.3
-    _out = {
+    return {
         'tau0': tau0,
         'zeta': zeta,
         'zeta0': zeta0,
@@ -166,7 +167,6 @@ def evaluate(mu, omega, alpha, alpha0, phi):
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
     }
-    return {k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}
 
 
 def tau0(mu, omega, alpha, alpha0, phi):

@@ -125,6 +125,27 @@ def _prepare(params, args):
     return {k: numpy.broadcast_to(a, shape) for k, a in arrays.items()}, shape
 
 
+#: points per block of the chunked evaluation: the ~1000 temporaries of a block then stay in
+#: the CPU caches (8192 float64 = 64 kB each); whole 10^6-point arrays ran 3-5x slower
+#: (issue 7, docs/performance.md)
+CHUNK = 8192
+
+
+def _chunked(block, args, shape, keys, chunk=CHUNK):
+    """Evaluate ``block`` (the scene's formulas on 1-d arrays) over the broadcast inputs
+    ``args`` in blocks of ``chunk`` points and assemble the outputs in ``shape``.  Every
+    operation is elementwise and the roots stop per element, so the result does not depend
+    on the chunk size (bit for bit)."""
+    flat = [numpy.ravel(a) for a in args]
+    n = flat[0].size
+    out = {k: numpy.empty(n) for k in keys}
+    for i in range(0, n, chunk):
+        part = block(*(f[i:i + chunk] for f in flat))
+        for k in keys:
+            out[k][i:i + chunk] = part[k]
+    return {k: v.reshape(shape) for k, v in out.items()}
+
+
 def _monotone_newton(fun, x, maxiter=200):
     """Newton's method for f(x) = 0 from a start to the right of the root of a function
     that is convex and increasing there: the iterates decrease monotonically to the root.
@@ -165,7 +186,7 @@ def numpy_module(scene: Scene, producer: str) -> str:
     )
     lines.append('"""' + doc + '\n"""\n')
     lines.append("import numpy\n")
-    lines.append("from ._runtime import _monotone_newton, _prepare  # noqa: F401\n")
+    lines.append("from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401\n")
     lines.append(f"SCENE = {scene.name!r}")
     lines.append(f"OUTPUT_KEYS = {tuple(scene.outputs)!r}")
     lines.append(f"OPERATION_COUNT = {_count_ops(scene)}  # SymPy count_ops of the emitted steps\n")
@@ -213,19 +234,20 @@ def numpy_module(scene: Scene, producer: str) -> str:
         textwrap.indent(
             f'"""All outputs of the scene {scene.name!r} at the given parameters (numpy broadcasting).\n\n'
             "Raises ValueError naming the parameter when an input is outside its valid range,\n"
-            'is NaN, or when the shapes do not broadcast.\n"""',
+            "is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks\n"
+            '(``_runtime.CHUNK`` points).\n"""',
             ind,
         )
     )
     lines.append(f"{ind}_args, _shape = _prepare(_PARAMS, {{{', '.join(f'{a!r}: {a}' for a in argnames)}}})")
-    for a in argnames:
-        lines.append(f"{ind}{a} = _args[{a!r}]")
+    lines.append(f"{ind}return _chunked(_block, [_args[a] for a in {tuple(argnames)!r}], _shape, OUTPUT_KEYS)")
+    lines.append(f"\n\ndef _block({sig}):")
+    lines.append(f'{ind}"""The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""')
     lines.extend(body)
-    lines.append(f"{ind}_out = {{")
+    lines.append(f"{ind}return {{")
     for k, e in scene.outputs.items():
         lines.append(f"{ind}{ind}{k!r}: {pr.doprint(e)},")
     lines.append(f"{ind}}}")
-    lines.append(f"{ind}return {{k: numpy.array(numpy.broadcast_to(v, _shape), dtype=numpy.float64) for k, v in _out.items()}}")
 
     # One documented accessor per output key.
     for k in scene.outputs:
