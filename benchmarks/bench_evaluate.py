@@ -3,6 +3,9 @@
 Contenders, all in this process and run:
 
 * ``generated``: the generated numpy module (CSE, roots by monotone Newton);
+* ``hand-written numpy (paper)``: benchmarks/handwritten.py, the paper's formulas typed into
+  vectorised numpy as a researcher would in a notebook (Cardano theta, Newton tau0, errata
+  applied; the 24 outputs it transcribes, of the generated module's 33);
 * ``lambdify``: what a user writes by hand from the same model: every output inlined into
   one un-simplified SymPy expression (no CSE) and ``sympy.lambdify``'d, with the two roots
   found by the same Newton iteration on lambdified, inlined residuals;
@@ -28,8 +31,11 @@ import sympy as sp
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "derivations"))
+sys.path.insert(0, str(ROOT / "tests"))
 
+import handwritten  # noqa: E402
 import model  # noqa: E402
+from _tolerance import error  # noqa: E402
 import sonine_gen  # noqa: E402
 from sonine_gen import reference  # noqa: E402
 from sonine_gen.scene import Def  # noqa: E402
@@ -107,9 +113,15 @@ def main(argv=None):
     pts = sample(a.points)
     t_gen = median_time(lambda: sonine_gen.evaluate(**pts), a.repeats)
     rows = [("generated numpy", t_gen)]
+    rows.append(("hand-written numpy (paper)", median_time(lambda: handwritten.evaluate(**pts), a.repeats)))
+    g, h = sonine_gen.evaluate(**pts), handwritten.evaluate(**pts)
+    diffs = {k: float(np.max(error(k, h[k], g, pts["mu"] * g["pstar"]))) for k in h}
+    worst = max(diffs, key=diffs.get)
+    notes = [f"hand-written: {len(h)} of {len(g)} outputs, max difference to generated {diffs[worst]:.1e} ({worst}; "
+             "relative, D^T* D* D_U* zeta* zeta0* against term size, tests/_tolerance.py)"]
+    del g, h
     sub = {k: v[:1000] for k, v in pts.items()}
     g = sonine_gen.evaluate(**sub)
-    notes = []
     for cse in (False, True):
         t0 = time.perf_counter()
         lam_eval, ops = lambdify_baseline(cse)
