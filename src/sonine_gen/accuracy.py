@@ -67,7 +67,7 @@ def term_scale(key: str, ref: dict, mu_pstar=None) -> np.ndarray:
     den = np.abs(ref["nu1"]) + np.abs(ref["gamma0"])
     mu_terms = np.asarray(mu_pstar) + ref["tau0"]
     if key == "nu6":
-        s = ref["nu6_scale"]
+        s = ref.get("nu6_scale", val)  # relative where the reference's term size is not at hand
     elif key == "detT_1":
         s = np.abs(ref["nu1"]) + np.abs(ref["gamma0"]) + 2 * ref["gamma"] / ref["theta"] + ref["zeta"]
     elif key == "detT_2":
