@@ -12,11 +12,12 @@ Output is deterministic: the same SymPy version and the same scene give the same
 from __future__ import annotations
 
 import textwrap
+from dataclasses import dataclass
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from .scene import Def, Scene
+from .scene import Def, Root, Scene
 
 HEADER = '''\
 # ----------------------------------------------------------------------------
@@ -51,9 +52,29 @@ def _pyname(sym: sp.Symbol) -> str:
     return sym.name
 
 
-def _block_code(defs: list[Def], prefix: str, indent: str) -> list[str]:
-    """CSE over one block of definitions; returns assignment lines."""
-    pr = _printer()
+@dataclass(frozen=True)
+class Assignment:
+    """``name = expr`` in evaluation order; ``label`` is the paper's equation label (or "")."""
+
+    name: sp.Symbol
+    expr: sp.Expr
+    label: str = ""
+
+
+@dataclass(frozen=True)
+class Solve:
+    """Root ``root.name`` by monotone Newton: per iteration the shared subexpressions
+    ``residual`` (CSE of f and f'), then ``f`` and ``fp`` = df/d(root.name)."""
+
+    root: Root
+    residual: list[Assignment]
+    f: sp.Expr
+    fp: sp.Expr
+
+
+def block_assignments(defs: list[Def], prefix: str) -> list[Assignment]:
+    """CSE over one block of definitions: the assignments in the order they must run
+    (printer-agnostic, shared by the numpy and C printers)."""
     exprs = [d.expr for d in defs]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix), order="canonical")
     # Definitions of a block use earlier ones, so a shared subexpression may contain a
@@ -61,20 +82,50 @@ def _block_code(defs: list[Def], prefix: str, indent: str) -> list[str]:
     rdef = dict(repl)
     order = {s: i for i, (s, _) in enumerate(repl)}
     done: set = set()
-    lines = []
+    out: list[Assignment] = []
 
     def need(e):
         for s in sorted(e.free_symbols & rdef.keys(), key=order.__getitem__):
             if s not in done:
                 need(rdef[s])
                 done.add(s)
-                lines.append(f"{indent}{s} = {pr.doprint(rdef[s])}")
+                out.append(Assignment(s, rdef[s]))
 
     for d, e in zip(defs, reduced):
         need(e)
-        comment = f"  # {d.label}" if d.label else ""
-        lines.append(f"{indent}{_pyname(d.name)} = {pr.doprint(e)}{comment}")
-    return lines
+        out.append(Assignment(d.name, e, d.label))
+    return out
+
+
+def evaluation_plan(scene: Scene) -> list[Assignment | Solve]:
+    """The steps of the (pruned) scene as printers consume them: consecutive definitions
+    grouped into blocks between the roots, each block CSE'd once (temporaries
+    ``_c<block>_<i>``), and one :class:`Solve` per root (temporaries ``_r<block>_<i>``).
+    One plan for every backend, so the numpy and C evaluators compute the same thing."""
+    if not scene._pruned:
+        scene = scene.pruned()
+    plan: list[Assignment | Solve] = []
+    block: list[Def] = []
+    nblock = 0
+
+    def flush():
+        nonlocal block, nblock
+        if block:
+            plan.extend(block_assignments(block, f"_c{nblock}_"))
+            nblock += 1
+            block = []
+
+    for s in scene.steps:
+        if isinstance(s, Def):
+            block.append(s)
+            continue
+        flush()
+        x = s.name
+        fp = sp.diff(s.residual, x)
+        repl, (fr, fpr) = sp.cse([s.residual, fp], symbols=sp.numbered_symbols(f"_r{nblock}_"), order="canonical")
+        plan.append(Solve(s, [Assignment(a, b) for a, b in repl], fr, fpr))
+    flush()
+    return plan
 
 
 def _count_ops(scene: Scene) -> int:
@@ -179,33 +230,19 @@ def numpy_module(scene: Scene, producer: str) -> str:
     # Roots: one residual function each.
     body: list[str] = []
     ind = "    "
-    block: list[Def] = []
-    nblock = 0
-
-    def flush():
-        nonlocal block, nblock
-        if block:
-            body.extend(_block_code(block, f"_c{nblock}_", ind))
-            nblock += 1
-            block = []
-
-    for s in scene.steps:
-        if isinstance(s, Def):
-            block.append(s)
+    for a in evaluation_plan(scene):
+        if isinstance(a, Assignment):
+            comment = f"  # {a.label}" if a.label else ""
+            body.append(f"{ind}{_pyname(a.name)} = {pr.doprint(a.expr)}{comment}")
             continue
-        flush()
-        x = s.name
-        f = s.residual
-        fp = sp.diff(f, x)
-        repl, (fr, fpr) = sp.cse([f, fp], symbols=sp.numbered_symbols(f"_r{nblock}_"), order="canonical")
-        inner = [f"{ind}{ind}{a} = {pr.doprint(b)}" for a, b in repl]
-        inner.append(f"{ind}{ind}return {pr.doprint(fr)}, {pr.doprint(fpr)}")
+        s, x = a.root, a.root.name
+        inner = [f"{ind}{ind}{r.name} = {pr.doprint(r.expr)}" for r in a.residual]
+        inner.append(f"{ind}{ind}return {pr.doprint(a.f)}, {pr.doprint(a.fp)}")
         label = f" ({s.label})" if s.label else ""
         body.append(f"{ind}# {x.name}: root of its residual{label}; {s.doc}".rstrip("; "))
         body.append(f"{ind}def _residual_{x.name}({x.name}):")
         body.extend(inner)
         body.append(f"{ind}{x.name} = _monotone_newton(_residual_{x.name}, {pr.doprint(s.start)} + 0.0 * {argnames[0]})")
-    flush()
 
     sig = ", ".join(argnames)
     lines.append(f"\ndef evaluate({sig}):")
