@@ -1,0 +1,174 @@
+"""Compiled evaluators: the C99 source of :mod:`sonine_gen.ccodegen`, built with the system C
+compiler and called through ctypes (issue 7; no dependency beyond numpy and a C compiler).
+
+``load("tracer_d3")`` builds the scene from ``derivations/model.py`` (source checkout
+needed), prints its C source, compiles it (or reuses the cached library) and returns an
+``evaluate`` with the contract of the generated numpy ``evaluate``: the same input
+validation (``_prepare`` of the generated runtime: ValueError naming the parameter), numpy
+broadcasting, a dict of float64 arrays in ``OUTPUT_KEYS`` order.  ``load_source(text)`` does
+the same from a C source string.
+
+Flags: ``-std=c99 -O3 -ffp-contract=off -fPIC -shared ... -lm``; never ``-ffast-math``, and no
+contraction of a*b + c into an FMA (GCC contracts by default in its GNU modes, notably with
+``-march=native``), so every operation is the IEEE double operation the source says.
+Libraries are cached under ``$SONINE_GEN_CACHE`` (default ``~/.cache/sonine_gen``) by the
+hash of the source and of the compile command, and written atomically.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import ccodegen
+from .generated._runtime import _prepare
+
+CACHE_ENV = "SONINE_GEN_CACHE"
+BASE_FLAGS = ("-std=c99", "-O3", "-ffp-contract=off", "-fPIC", "-shared")
+PRODUCER = "sonine_gen.compiled (sonine_gen.ccodegen)"
+_DERIVATIONS = Path(__file__).resolve().parents[2] / "derivations"
+
+
+def cache_dir() -> Path:
+    """Where compiled libraries live: ``$SONINE_GEN_CACHE`` or ``~/.cache/sonine_gen``."""
+    env = os.environ.get(CACHE_ENV)
+    return Path(env).expanduser() if env else Path.home() / ".cache" / "sonine_gen"
+
+
+def find_compiler() -> str:
+    """``$CC``, else ``cc``, else ``gcc`` on PATH; RuntimeError when there is none."""
+    for cand in filter(None, (os.environ.get("CC"), "cc", "gcc")):
+        path = shutil.which(cand)
+        if path:
+            return path
+    raise RuntimeError("no C compiler found (tried $CC, cc, gcc): install gcc to use sonine_gen.compiled")
+
+
+def compile_command(source_path: Path, lib_path: Path, *, native: bool = False, compiler: str | None = None) -> list[str]:
+    flags = [*BASE_FLAGS, *(["-march=native"] if native else [])]
+    return [compiler or find_compiler(), *flags, "-o", str(lib_path), str(source_path), "-lm"]
+
+
+def build(source: str, *, native: bool = False, cache: str | Path | None = None) -> tuple[Path, float]:
+    """Compile ``source`` into a shared library in the cache; returns (path, compile seconds,
+    0 when the library was cached).  RuntimeError naming the command and the compiler's
+    stderr when compilation fails."""
+    meta = _meta_from_source(source)
+    if not str(meta.get("scene", "")).isidentifier():
+        raise ValueError(f"scene name {meta.get('scene')!r} in the source is not an identifier")
+    cache = Path(cache) if cache is not None else cache_dir()
+    compiler = find_compiler()
+    probe = compile_command(Path("x.c"), Path("x.so"), native=native, compiler=compiler)
+    key = hashlib.sha256(("\0".join(probe) + "\0" + source).encode()).hexdigest()[:20]
+    lib = cache / f"{meta['scene']}-{key}.so"
+    if lib.exists():
+        return lib, 0.0
+    cache.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=cache, prefix=".build-") as tmp:
+        src, out = Path(tmp) / f"{meta['scene']}.c", Path(tmp) / "lib.so"
+        src.write_text(source)
+        cmd = compile_command(src, out, native=native, compiler=compiler)
+        t = time.perf_counter()
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        seconds = time.perf_counter() - t
+        if res.returncode != 0 or not out.exists():
+            raise RuntimeError(f"C compilation failed (exit {res.returncode}): {' '.join(cmd)}\n{res.stderr.strip()}")
+        os.replace(src, lib.with_suffix(".c"))  # kept next to the library, for reading
+        os.replace(out, lib)  # atomic: concurrent builders of the same key write the same bytes
+    return lib, seconds
+
+
+def _meta_from_source(source: str) -> dict:
+    """The scene description that ccodegen embeds in the source (also exported as a symbol)."""
+    marker = f"const char {ccodegen.META_SYMBOL}[] = "
+    start = source.find(marker)
+    if start < 0:
+        raise ValueError(f"not a sonine_gen C source: no {ccodegen.META_SYMBOL} definition")
+    line = source[start + len(marker):].split("\n", 1)[0].rstrip(";")
+    return json.loads(json.loads(line))  # a C string literal of JSON is a JSON string of JSON
+
+
+class CompiledEvaluator:
+    """``evaluate(**params)`` (or positional, in the scene's input order) of one compiled
+    scene: the contract of the generated numpy ``evaluate``."""
+
+    def __init__(self, lib_path: Path, compile_seconds: float = 0.0):
+        self.path = Path(lib_path)
+        self.compile_seconds = compile_seconds
+        self._lib = ctypes.CDLL(str(self.path))
+        meta_array = ctypes.c_char.in_dll(self._lib, ccodegen.META_SYMBOL)  # a char[], not a char *
+        meta = json.loads(ctypes.string_at(ctypes.addressof(meta_array)).decode())
+        self.SCENE = meta["scene"]
+        self.OUTPUT_KEYS = tuple(meta["outputs"])
+        self.ROOTS = tuple(meta["roots"])
+        self._params = {p[0]: (p[1], p[2], p[3], p[4], p[5]) for p in meta["inputs"]}
+        self._fn = self._lib[meta["entry"]]
+        self._fn.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p]
+        self._fn.restype = ctypes.c_int
+
+    def __repr__(self):
+        return f"<compiled scene {self.SCENE!r} from {self.path}>"
+
+    def __call__(self, *args, **kwargs):
+        names = list(self._params)
+        if len(args) > len(names):
+            raise TypeError(f"evaluate() takes {len(names)} arguments ({', '.join(names)}), got {len(args)}")
+        given = dict(zip(names, args))
+        for k, v in kwargs.items():
+            if k not in self._params:
+                raise TypeError(f"evaluate() got an unexpected argument {k!r} (inputs: {', '.join(names)})")
+            if k in given:
+                raise TypeError(f"evaluate() got multiple values for {k!r}")
+            given[k] = v
+        missing = [k for k in names if k not in given]
+        if missing:
+            raise TypeError(f"evaluate() missing argument(s): {', '.join(missing)}")
+        arrays, shape = _prepare(self._params, given)
+        n = int(np.prod(shape, dtype=np.int64))
+        ins = [np.ascontiguousarray(arrays[k], dtype=np.float64).reshape(-1) for k in names]
+        outs = [np.empty(n, dtype=np.float64) for _ in self.OUTPUT_KEYS]
+        in_ptrs = np.array([a.ctypes.data for a in ins], dtype=np.uintp)
+        out_ptrs = np.array([a.ctypes.data for a in outs], dtype=np.uintp)
+        rc = self._fn(n, in_ptrs.ctypes.data, out_ptrs.ctypes.data)
+        if rc != 0:
+            what = self.ROOTS[rc - 1] if 0 < rc <= len(self.ROOTS) else f"code {rc}"
+            raise RuntimeError(f"Newton iteration did not converge ({what})")
+        return {k: a.reshape(shape) for k, a in zip(self.OUTPUT_KEYS, outs)}
+
+    evaluate = __call__
+
+
+def load_source(source: str, *, native: bool = False, cache: str | Path | None = None) -> CompiledEvaluator:
+    """Compile (or reuse from the cache) a C source of :func:`sonine_gen.ccodegen.c_source`."""
+    lib, seconds = build(source, native=native, cache=cache)
+    return CompiledEvaluator(lib, seconds)
+
+
+def scene_source(scene_name: str) -> str:
+    """C source of a scene of ``derivations/model.py`` (its SCENES list); needs a source
+    checkout (the derivations are not installed)."""
+    if not (_DERIVATIONS / "model.py").exists():
+        raise RuntimeError(f"derivations/model.py not found at {_DERIVATIONS}: compiled.load needs a source checkout")
+    if str(_DERIVATIONS) not in sys.path:
+        sys.path.insert(0, str(_DERIVATIONS))
+    import model  # noqa: PLC0415 (the derivations are a script folder, like in tests/ and benchmarks/)
+
+    scenes = {name: make for name, make, _ in model.SCENES}
+    if scene_name not in scenes:
+        raise ValueError(f"unknown scene {scene_name!r}; scenes: {', '.join(scenes)}")
+    return ccodegen.c_source(scenes[scene_name](), PRODUCER)
+
+
+def load(scene_name: str, *, native: bool = False, cache: str | Path | None = None) -> CompiledEvaluator:
+    """Compiled ``evaluate`` of the scene ``scene_name`` (e.g. "tracer_d3", "segregation_d3")."""
+    return load_source(scene_source(scene_name), native=native, cache=cache)
