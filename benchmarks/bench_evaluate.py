@@ -7,6 +7,9 @@ Contenders, all in this process and run:
   one un-simplified SymPy expression (no CSE) and ``sympy.lambdify``'d, with the two roots
   found by the same Newton iteration on lambdified, inlined residuals;
 * ``lambdify(cse=True)``: the same, with SymPy's own CSE inside lambdify;
+* ``compiled C -O3`` (and ``-march=native``): the same plan printed to C99 by
+  ``sonine_gen.ccodegen`` and compiled by ``sonine_gen.compiled`` (compile time excluded from
+  the timing, reported as a note; compiled into a fresh cache, so it is a real compile);
 * ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated;
 * scene-specialised modules (DESIGN.md, principle 4) on the same points: the segregation
   scene (first-Sonine Lambda only), the dry mixture, and the dilute scene (at fixed lambda).
@@ -20,6 +23,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -31,7 +35,7 @@ sys.path.insert(0, str(ROOT / "derivations"))
 
 import model  # noqa: E402
 import sonine_gen  # noqa: E402
-from sonine_gen import reference  # noqa: E402
+from sonine_gen import ccodegen, compiled, reference  # noqa: E402
 from sonine_gen.scene import Def  # noqa: E402
 
 
@@ -110,6 +114,18 @@ def main(argv=None):
     sub = {k: v[:1000] for k, v in pts.items()}
     g = sonine_gen.evaluate(**sub)
     notes = []
+    t0 = time.perf_counter()
+    c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py")
+    t_src = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as cache:  # cold cache: the compile is timed for real
+        for native in (False, True):
+            name = "compiled C -O3" + (" -march=native" if native else "")
+            c_eval = compiled.load_source(c_src, native=native, cache=cache)
+            rows.append((name, median_time(lambda: c_eval(**pts), a.repeats)))
+            c_ = c_eval(**sub)
+            diff = max(float(np.max(np.abs(g[k] - c_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
+            notes.append(f"{name}: C source {t_src:.1f} s, compile {c_eval.compile_seconds:.1f} s (not timed), "
+                         f"generated/compiled {t_gen / rows[-1][1]:.1f}, max rel. difference to generated {diff:.1e}")
     for cse in (False, True):
         t0 = time.perf_counter()
         lam_eval, ops = lambdify_baseline(cse)
