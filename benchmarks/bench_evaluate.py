@@ -7,9 +7,10 @@ Contenders, all in this process and run:
   one un-simplified SymPy expression (no CSE) and ``sympy.lambdify``'d, with the two roots
   found by the same Newton iteration on lambdified, inlined residuals;
 * ``lambdify(cse=True)``: the same, with SymPy's own CSE inside lambdify;
-* ``compiled C -O3`` (and ``-march=native``): the same plan printed to C99 by
-  ``sonine_gen.ccodegen`` and compiled by ``sonine_gen.compiled`` (compile time excluded from
-  the timing, reported as a note; compiled into a fresh cache, so it is a real compile);
+* ``compiled C -O3`` (also with ``-march=native``, and with small powers as products instead
+  of ``pow``): the same plan printed to C99 by ``sonine_gen.ccodegen`` and compiled by
+  ``sonine_gen.compiled`` (compile time excluded from the timing, reported as a note;
+  compiled into a fresh cache, so it is a real compile);
 * ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated;
 * scene-specialised modules (DESIGN.md, principle 4) on the same points: the segregation
   scene (first-Sonine Lambda only), the dry mixture, and the dilute scene (at fixed lambda).
@@ -114,12 +115,12 @@ def main(argv=None):
     sub = {k: v[:1000] for k, v in pts.items()}
     g = sonine_gen.evaluate(**sub)
     notes = []
-    t0 = time.perf_counter()
-    c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py")
-    t_src = time.perf_counter() - t0
     with tempfile.TemporaryDirectory() as cache:  # cold cache: the compile is timed for real
-        for native in (False, True):
-            name = "compiled C -O3" + (" -march=native" if native else "")
+        for native, expand in ((False, False), (True, False), (False, True)):
+            name = "compiled C -O3" + (" -march=native" if native else "") + (", powers as *" if expand else "")
+            t0 = time.perf_counter()
+            c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py", expand_powers=expand)
+            t_src = time.perf_counter() - t0
             c_eval = compiled.load_source(c_src, native=native, cache=cache)
             rows.append((name, median_time(lambda: c_eval(**pts), a.repeats)))
             c_ = c_eval(**sub)

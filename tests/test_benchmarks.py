@@ -15,7 +15,8 @@ def test_bench_evaluate_runs_tiny(capsys):
 
     rows = bench_evaluate.main(["--points", "300", "--repeats", "1", "--mp-points", "1"])
     names = [n for n, _ in rows]
-    assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 9
+    assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 10
     assert "compiled C -O3" in names and "compiled C -O3 -march=native" in names
+    assert "compiled C -O3, powers as *" in names
     assert all(np.isfinite(t) and t > 0 for _, t in rows)
     assert "x generated" in capsys.readouterr().out

@@ -69,7 +69,7 @@ def _scale(key, ref, mu_pstar):
     return val
 
 
-def _check_against_numpy(got, ref, pts):
+def _check_against_numpy(got, ref, pts, bitwise=True):
     assert tuple(got) == tuple(ref)
     mu_pstar = pts["mu"] * ref["pstar"]
     regular = ~validity(ref)["near_pole"]
@@ -82,14 +82,22 @@ def _check_against_numpy(got, ref, pts):
             bad[k] = (float(err[regular].max()), float(err.max()))
         identical.append(np.mean(got[k] == ref[k]))
     assert not bad, f"(regular, all) errors above ({TOL_REGULAR}, {TOL_POLES}): {bad}"
-    # the same operations, not merely equivalent formulas: most values agree to the bit
-    assert min(identical) > 0.5, identical
+    if bitwise:  # the same operations, not merely equivalent formulas: most values agree to the bit
+        assert min(identical) > 0.5, identical
 
 
 def test_general_scene_matches_numpy(general_source, cache, points):
     ev = compiled.load_source(general_source, cache=cache)
     assert ev.SCENE == "tracer_d3" and ev.OUTPUT_KEYS == tracer_d3.OUTPUT_KEYS
     _check_against_numpy(ev(**points), tracer_d3.evaluate(**points), points)
+
+
+def test_general_scene_with_powers_as_products(cache, points):
+    """x*x*sqrt(x) instead of pow(x, 2.5): other roundings, the same tolerances."""
+    src = ccodegen.c_source(model.general_scene(), "tests", expand_powers=True)
+    assert src.count("pow(") == 1  # only x**(1/3) of the Newton start of 2.18 is left
+    ev = compiled.load_source(src, cache=cache)
+    _check_against_numpy(ev(**points), tracer_d3.evaluate(**points), points, bitwise=False)
 
 
 def test_segregation_scene_matches_numpy(cache, points):
@@ -160,11 +168,14 @@ def _tiny(name, steps, outputs):
     return Scene(name, "test scene", [Param(p, 0.0, float("inf"))], steps, outputs)
 
 
-def test_printing_rules(cache):
+@pytest.mark.parametrize("expand_powers", [False, True])
+def test_printing_rules(cache, expand_powers):
     scene = _tiny("printing_rules", [Def(sp.Symbol(k), e) for k, e in PRINTING.items()],
                   {k: sp.Symbol(k) for k in PRINTING})
-    src = ccodegen.c_source(scene, "tests")
-    assert "M_PI" not in src and "cbrt" not in src and "/2)" not in src and "1/" not in src
+    src = ccodegen.c_source(scene, "tests", expand_powers=expand_powers)
+    code = src.split(f"const char {ccodegen.META_SYMBOL}")[1]  # without the comments
+    assert "M_PI" not in code and "cbrt" not in code and "/2)" not in code and "1/" not in code
+    assert ("pow(p, 3.0)" in code) is not expand_powers
     ev = compiled.load_source(src, cache=cache)
     pv = np.array([0.3, 1.0, 2.5, 7.0])
     got = ev(p=pv)

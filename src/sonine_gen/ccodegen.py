@@ -5,7 +5,8 @@ The C file computes what the numpy module of the same scene computes, from the s
 the monotone Newton rule of ``_monotone_newton``), one point at a time in a loop.  The
 arithmetic follows the numpy module operation for operation where C allows it: x**2 is
 x*x (numpy: square), x**-1 is 1.0/x, x**(+-1/2) is sqrt, other powers are ``pow`` with a
-double exponent (x**(1/3) stays ``pow(x, 1.0/3.0)``, not ``cbrt``, as in numpy); every
+double exponent (x**(1/3) stays ``pow(x, 1.0/3.0)``, not ``cbrt``, as in numpy; with
+``expand_powers`` small integer and half-integer powers become products instead); every
 number is a double literal, so no integer arithmetic (``1/2``) can occur; pi and the other
 constants are the float64 that numpy uses (no ``M_PI``: not C99).  What remains different
 is the last bit of ``pow`` (numpy's SIMD power against libm's); see tests/test_compiled.py.
@@ -46,13 +47,20 @@ _LIBM = {v for v in known_functions_C99.values() if isinstance(v, str)} | {
     "abs", "pow", "sqrt", "fmin", "fmax", "fabs", "cbrt", "errno", "INFINITY", "NAN", "HUGE_VAL"}
 
 
+#: largest |exponent| written as a product by ``expand_powers`` (the scenes use up to 11/2)
+MAX_EXPANDED = 8
+
+
 class _CPrinter(C99CodePrinter):
-    """C99 printer with numpy's operations (see the module docstring) and no math.h macros."""
+    """C99 printer with numpy's operations (see the module docstring) and no math.h macros.
+    ``expand_powers``: integer and half-integer powers up to :data:`MAX_EXPANDED` as products
+    (x*x*x, x*x*sqrt(x)) instead of ``pow``, which is most of the kernel's time."""
 
     reserved_words = C99CodePrinter.reserved_words | _LIBM
 
-    def __init__(self):
+    def __init__(self, expand_powers: bool = False):
         super().__init__({"math_macros": {}})
+        self.expand_powers = expand_powers
 
     def _print_Integer(self, expr):
         return f"{int(expr)}.0"
@@ -71,15 +79,19 @@ class _CPrinter(C99CodePrinter):
 
     def _print_Pow(self, expr):
         b, e = expr.base, expr.exp
-        if e == 2:
-            base = self.parenthesize(b, PRECEDENCE["Mul"], strict=True)
-            return f"({base}*{base})"
         if e == -1:
             return f"(1.0/{self.parenthesize(b, PRECEDENCE['Pow'], strict=True)})"
         if e == sp.S.Half:
             return f"sqrt({self._print(b)})"
         if e == -sp.S.Half:
             return f"(1.0/sqrt({self._print(b)}))"
+        twice = 2 * e
+        if twice.is_Integer and (e == 2 or (self.expand_powers and abs(e) <= MAX_EXPANDED)):
+            base = self.parenthesize(b, PRECEDENCE["Mul"], strict=True)
+            k = abs(int(twice))
+            factors = [base] * (k // 2) + ([f"sqrt({self._print(b)})"] if k % 2 else [])
+            prod = "(" + "*".join(factors) + ")"
+            return f"(1.0/{prod})" if e < 0 else prod
         return f"pow({self._print(b)}, {self._print(e)})"
 
 
@@ -94,15 +106,17 @@ def entry_point(scene_name: str) -> str:
     return f"{scene_name}_evaluate"
 
 
-def c_source(scene: Scene, producer: str) -> str:
+def c_source(scene: Scene, producer: str, *, expand_powers: bool = False) -> str:
     """The C99 source of ``scene``: ``int <scene>_evaluate(long n, const double *const *in,
     double *const *out)`` evaluates n points; ``in[j][i]`` is input j (the scene's input
     order) at point i, ``out[k][i]`` output k (``OUTPUT_KEYS`` order).  Returns 0, or r > 0
     when the Newton iteration of the r-th root did not converge at some point (the points
-    before it are written).  Deterministic: the same SymPy and scene give the same bytes."""
+    before it are written).  ``expand_powers``: see :class:`_CPrinter` (off: every power
+    other than x**2, x**-1, x**(+-1/2) is ``pow``, as in the numpy module).  Deterministic:
+    the same SymPy and scene give the same bytes."""
     scene = scene.pruned()
     fn = entry_point(scene.name)
-    pr = _CPrinter()
+    pr = _CPrinter(expand_powers)
 
     def name(sym: sp.Symbol) -> str:
         s = pr.doprint(sym)
@@ -126,6 +140,8 @@ def c_source(scene: Scene, producer: str) -> str:
     )
     doc += "\n\nOutputs out[k]:\n" + "\n".join(f"  {k}: {key}" for k, key in enumerate(keys))
     doc += f"\n\nOperations: {_count_ops(scene)} (SymPy count_ops of the emitted steps)."
+    doc += "\nPowers: " + (f"products up to |exponent| {MAX_EXPANDED}, else pow." if expand_powers
+                           else "pow, except x**2 = x*x, x**-1 = 1.0/x, x**(+-1/2) by sqrt.")
     L.append("/*\n" + "\n".join((" * " + line).rstrip() for line in doc.replace("*/", "* /").splitlines()) + "\n */\n")
     L += ["#include <float.h>", "#include <math.h>", "", f"#define SONINE_MAXITER {MAXITER}", ""]
     L.append(f"const char {META_SYMBOL}[] = {_c_string(json.dumps(meta, sort_keys=True))};\n")

@@ -154,7 +154,7 @@ def load_source(source: str, *, native: bool = False, cache: str | Path | None =
     return CompiledEvaluator(lib, seconds)
 
 
-def scene_source(scene_name: str) -> str:
+def scene_source(scene_name: str, *, expand_powers: bool = False) -> str:
     """C source of a scene of ``derivations/model.py`` (its SCENES list); needs a source
     checkout (the derivations are not installed)."""
     if not (_DERIVATIONS / "model.py").exists():
@@ -166,9 +166,11 @@ def scene_source(scene_name: str) -> str:
     scenes = {name: make for name, make, _ in model.SCENES}
     if scene_name not in scenes:
         raise ValueError(f"unknown scene {scene_name!r}; scenes: {', '.join(scenes)}")
-    return ccodegen.c_source(scenes[scene_name](), PRODUCER)
+    return ccodegen.c_source(scenes[scene_name](), PRODUCER, expand_powers=expand_powers)
 
 
-def load(scene_name: str, *, native: bool = False, cache: str | Path | None = None) -> CompiledEvaluator:
-    """Compiled ``evaluate`` of the scene ``scene_name`` (e.g. "tracer_d3", "segregation_d3")."""
-    return load_source(scene_source(scene_name), native=native, cache=cache)
+def load(scene_name: str, *, native: bool = False, expand_powers: bool = False,
+         cache: str | Path | None = None) -> CompiledEvaluator:
+    """Compiled ``evaluate`` of the scene ``scene_name`` (e.g. "tracer_d3", "segregation_d3");
+    ``expand_powers``: small powers as products, not ``pow`` (:func:`ccodegen.c_source`)."""
+    return load_source(scene_source(scene_name, expand_powers=expand_powers), native=native, cache=cache)
