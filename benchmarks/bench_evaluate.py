@@ -115,6 +115,14 @@ def main(argv=None):
     sub = {k: v[:1000] for k, v in pts.items()}
     g = sonine_gen.evaluate(**sub)
     notes = []
+    for cse in (False, True):
+        t0 = time.perf_counter()
+        lam_eval, ops = lambdify_baseline(cse)
+        t_build = time.perf_counter() - t0
+        rows.append((f"lambdify, inlined, cse={cse}", median_time(lambda: lam_eval(**pts), max(1, a.repeats // 2))))
+        l_ = lam_eval(**sub)
+        diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
+        notes.append(f"lambdify(cse={cse}): build {t_build:.1f} s, max rel. difference to generated {diff:.1e}")
     with tempfile.TemporaryDirectory() as cache:  # cold cache: the compile is timed for real
         for native, expand in ((False, False), (True, False), (False, True)):
             name = "compiled C -O3" + (" -march=native" if native else "") + (", powers as *" if expand else "")
@@ -125,16 +133,9 @@ def main(argv=None):
             rows.append((name, median_time(lambda: c_eval(**pts), a.repeats)))
             c_ = c_eval(**sub)
             diff = max(float(np.max(np.abs(g[k] - c_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
-            notes.append(f"{name}: C source {t_src:.1f} s, compile {c_eval.compile_seconds:.1f} s (not timed), "
-                         f"generated/compiled {t_gen / rows[-1][1]:.1f}, max rel. difference to generated {diff:.1e}")
-    for cse in (False, True):
-        t0 = time.perf_counter()
-        lam_eval, ops = lambdify_baseline(cse)
-        t_build = time.perf_counter() - t0
-        rows.append((f"lambdify, inlined, cse={cse}", median_time(lambda: lam_eval(**pts), max(1, a.repeats // 2))))
-        l_ = lam_eval(**sub)
-        diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
-        notes.append(f"lambdify(cse={cse}): build {t_build:.1f} s, max rel. difference to generated {diff:.1e}")
+            notes.append(f"{name}: C source {t_src:.1f} s (scene built above), compile {c_eval.compile_seconds:.1f} s "
+                         f"(not timed), generated/compiled {t_gen / rows[-1][1]:.1f}, "
+                         f"max rel. difference to generated {diff:.1e}")
     mp_pts = sample(a.mp_points, seed=2)
     t = time.perf_counter()
     for i in range(a.mp_points):

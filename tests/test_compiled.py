@@ -108,7 +108,8 @@ def test_segregation_scene_matches_numpy(cache, points):
 
 def test_native_flag_changes_speed_not_results(general_source, cache, points):
     """No FMA contraction, no fast-math: -march=native must give the same bits."""
-    ev, nat = compiled.load_source(general_source, cache=cache), compiled.load_source(general_source, native=True, cache=cache)
+    ev = compiled.load_source(general_source, cache=cache)
+    nat = compiled.load_source(general_source, native=True, cache=cache)
     assert nat.path != ev.path
     a, b = ev(**points), nat(**points)
     assert all(np.array_equal(a[k], b[k]) for k in a)

@@ -54,7 +54,8 @@ def find_compiler() -> str:
     raise RuntimeError("no C compiler found (tried $CC, cc, gcc): install gcc to use sonine_gen.compiled")
 
 
-def compile_command(source_path: Path, lib_path: Path, *, native: bool = False, compiler: str | None = None) -> list[str]:
+def compile_command(source_path: Path, lib_path: Path, *, native: bool = False,
+                    compiler: str | None = None) -> list[str]:
     flags = [*BASE_FLAGS, *(["-march=native"] if native else [])]
     return [compiler or find_compiler(), *flags, "-o", str(lib_path), str(source_path), "-lm"]
 
