@@ -10,6 +10,10 @@ Contenders, all in this process and run:
   one un-simplified SymPy expression (no CSE) and ``sympy.lambdify``'d, with the two roots
   found by the same Newton iteration on lambdified, inlined residuals;
 * ``lambdify(cse=True)``: the same, with SymPy's own CSE inside lambdify;
+* ``compiled C -O3`` (also with ``-march=native``, and with small powers as products instead
+  of ``pow``): the same plan printed to C99 by ``sonine_gen.ccodegen`` and compiled by
+  ``sonine_gen.compiled`` (compile time excluded from the timing, reported as a note;
+  compiled into a fresh cache, so it is a real compile);
 * ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated;
 * scene-specialised modules (DESIGN.md, principle 4) on the same points: the segregation
   scene (first-Sonine Lambda only), the dry mixture, and the dilute scene (at fixed lambda).
@@ -23,6 +27,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -37,7 +42,7 @@ import handwritten  # noqa: E402
 import model  # noqa: E402
 from _tolerance import error  # noqa: E402
 import sonine_gen  # noqa: E402
-from sonine_gen import reference  # noqa: E402
+from sonine_gen import ccodegen, compiled, reference  # noqa: E402
 from sonine_gen.scene import Def  # noqa: E402
 
 
@@ -130,6 +135,19 @@ def main(argv=None):
         l_ = lam_eval(**sub)
         diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
         notes.append(f"lambdify(cse={cse}): build {t_build:.1f} s, max rel. difference to generated {diff:.1e}")
+    with tempfile.TemporaryDirectory() as cache:  # cold cache: the compile is timed for real
+        for native, expand in ((False, False), (True, False), (False, True)):
+            name = "compiled C -O3" + (" -march=native" if native else "") + (", powers as *" if expand else "")
+            t0 = time.perf_counter()
+            c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py", expand_powers=expand)
+            t_src = time.perf_counter() - t0
+            c_eval = compiled.load_source(c_src, native=native, cache=cache)
+            rows.append((name, median_time(lambda: c_eval(**pts), a.repeats)))
+            c_ = c_eval(**sub)
+            diff = max(float(np.max(np.abs(g[k] - c_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
+            notes.append(f"{name}: C source {t_src:.1f} s (scene built above), compile {c_eval.compile_seconds:.1f} s "
+                         f"(not timed), generated/compiled {t_gen / rows[-1][1]:.1f}, "
+                         f"max rel. difference to generated {diff:.1e}")
     mp_pts = sample(a.mp_points, seed=2)
     t = time.perf_counter()
     for i in range(a.mp_points):
