@@ -136,8 +136,8 @@ def main(argv=None):
         diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
         notes.append(f"lambdify(cse={cse}): build {t_build:.1f} s, max rel. difference to generated {diff:.1e}")
     with tempfile.TemporaryDirectory() as cache:  # cold cache: the compile is timed for real
-        for native, expand in ((False, False), (True, False), (False, True)):
-            name = "compiled C -O3" + (" -march=native" if native else "") + (", powers as *" if expand else "")
+        for native, expand in ((False, True), (True, True), (False, False)):
+            name = "compiled C -O3" + (" -march=native" if native else "") + (", libm pow" if not expand else "")
             t0 = time.perf_counter()
             c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py", expand_powers=expand)
             t_src = time.perf_counter() - t0

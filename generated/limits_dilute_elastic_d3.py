@@ -88,7 +88,7 @@ def _block(mu, omega, lam):
     _c0_3 = numpy.sqrt(mu)
     _c0_4 = numpy.sqrt(numpy.pi)
     _c0_5 = _c0_4*(omega + 1)**2
-    _c0_6 = _c0_5/_c0_0**(3/2)
+    _c0_6 = _c0_5/(_c0_0*numpy.sqrt(_c0_0))
     beta_dzeta0 = -4/3*_c0_3*_c0_6
     _c0_7 = numpy.sqrt(_c0_0)
     _c0_8 = M/_c0_3
@@ -97,7 +97,7 @@ def _block(mu, omega, lam):
     _c0_10 = _c0_7**(-1.0)
     _c0_11 = _c0_10*_c0_9
     nu2 = (1/3)*_c0_11  # b4
-    _c0_12 = M**2*mu**(5/2)/M0
+    _c0_12 = M**2*(mu*mu*numpy.sqrt(mu))/M0
     nu3 = -1/3*_c0_10*_c0_12*_c0_5  # b5
     nu4 = (1/15)*_c0_6*_c0_8*(30*mu**2 + 16*mu + 13)  # b11
     nu5 = (2/15)*_c0_11  # b12

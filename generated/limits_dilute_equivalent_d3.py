@@ -82,9 +82,9 @@ def _block(alpha, lam):
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
-    theta = (u_theta + 1)**(-2.0)  # 2.18
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = lam/numpy.sqrt(theta)
     gamma = _c1_0
     one_m_alpha0 = 1 - alpha
@@ -101,7 +101,7 @@ def _block(alpha, lam):
     nu4 = (1/60)*_c1_5*(12*_c1_6 + 27*one_m_alpha0 + 59)  # b11
     nu5 = (1/15)*_c1_5*(4*_c1_6 + 3*one_m_alpha0 + 1)  # b12
     nu6 = -1/20*_c1_5*(one_m_alpha0 - 1)*(4*one_m_alpha0 - 9)  # b13
-    relax_A = lam*(theta - 3)/theta**(3/2)
+    relax_A = lam*(theta - 3)/(theta*numpy.sqrt(theta))
     relax_C = -2*_c1_0 + beta_dzeta0 - zeta
     relax_ratio = relax_C/relax_A
     nu_kappa = -1/30*_c1_5*(33*alpha - 49)  # a7

@@ -87,7 +87,7 @@ def _block(mu, omega, phi, tex):
     M0 = _c0_1*mu
     _c0_2 = phi - 2
     _c0_3 = phi - 1
-    _c0_4 = _c0_3**3
+    _c0_4 = (_c0_3*_c0_3*_c0_3)
     _c0_5 = _c0_4**(-1.0)
     chi = (1/2)*_c0_2*_c0_5  # 5.1
     _c0_6 = omega + 1
@@ -97,7 +97,7 @@ def _block(mu, omega, phi, tex):
     _c0_10 = _c0_8*_c0_9
     _c0_11 = _c0_3**2
     chi0 = _c0_5*(-2*_c0_10 - _c0_11*_c0_7 + 3*_c0_3*_c0_6*omega*phi)/_c0_7  # 5.2
-    _c0_12 = _c0_3**4
+    _c0_12 = (_c0_3*_c0_3*_c0_3*_c0_3)
     R = (1/2)*(_c0_12*(-3*numpy.sqrt(phi) - 2) - 20*phi)/_c0_3  # 2.10
     _c0_13 = omega*phi
     R0 = R + (1/500)*(R - 1)*(omega - 1)*(_c0_13*(5669*_c0_8 - 4548*phi + 1330) + 500)  # 2.21
@@ -107,12 +107,12 @@ def _block(mu, omega, phi, tex):
     _c0_16 = 3*phi
     dpstar = (_c0_12 + _c0_14*(2*_c0_11 - _c0_16*_c0_2) + _c0_15*_c0_3)/_c0_12
     _c0_17 = 4*phi
-    _c0_18 = phi**3
+    _c0_18 = (phi*phi*phi)
     _c0_19 = 3*omega
-    _c0_20 = omega**3
+    _c0_20 = (omega*omega*omega)
     _c0_21 = 3*_c0_9
     _c0_22 = 3*_c0_8
-    phi_dmu0 = phi*(-9*_c0_10 - 6*_c0_13 + _c0_16*_c0_9 - _c0_16 + _c0_17*_c0_20 - 2*_c0_18*_c0_20 + _c0_18*_c0_21 - _c0_18 + _c0_19*_c0_8 + _c0_19 + _c0_20*_c0_22 + _c0_20 + _c0_21 + _c0_22 + 1)/(-_c0_17 - 4*_c0_18 + 6*_c0_8 + phi**4 + 1)  # 5.3
+    phi_dmu0 = phi*(-9*_c0_10 - 6*_c0_13 + _c0_16*_c0_9 - _c0_16 + _c0_17*_c0_20 - 2*_c0_18*_c0_20 + _c0_18*_c0_21 - _c0_18 + _c0_19*_c0_8 + _c0_19 + _c0_20*_c0_22 + _c0_20 + _c0_21 + _c0_22 + 1)/(-_c0_17 - 4*_c0_18 + 6*_c0_8 + (phi*phi*phi*phi) + 1)  # 5.3
     _c0_23 = numpy.sqrt(2)
     lambda_ = (1/12)*numpy.pi*R*_c0_23/(phi*numpy.sqrt(tex))  # 2.20
     _c0_24 = mu**(-1.0)
@@ -120,7 +120,7 @@ def _block(mu, omega, phi, tex):
     _c0_25 = numpy.sqrt(mu)
     _c0_26 = numpy.sqrt(numpy.pi)
     _c0_27 = _c0_26*_c0_7*chi0
-    _c0_28 = _c0_27/_c0_0**(3/2)
+    _c0_28 = _c0_27/(_c0_0*numpy.sqrt(_c0_0))
     beta_dzeta0 = -4/3*_c0_25*_c0_28
     _c0_29 = numpy.sqrt(_c0_0)
     _c0_30 = M/_c0_25
@@ -130,7 +130,7 @@ def _block(mu, omega, phi, tex):
     _c0_33 = _c0_31*_c0_32
     nu2 = (1/3)*_c0_33  # b4
     _c0_34 = M**2
-    _c0_35 = _c0_34*mu**(5/2)/M0
+    _c0_35 = _c0_34*(mu*mu*numpy.sqrt(mu))/M0
     nu3 = -1/3*_c0_27*_c0_32*_c0_35  # b5
     nu4 = (1/15)*_c0_28*_c0_30*(30*mu**2 + 16*mu + 13)  # b11
     nu5 = (2/15)*_c0_33  # b12
@@ -147,7 +147,7 @@ def _block(mu, omega, phi, tex):
     L11 = lambda0 + nu1
     L22 = 3*lambda0 + nu4
     shift_T = _c0_37
-    _c0_39 = M0*_c0_6**3*chi0*phi
+    _c0_39 = M0*(_c0_6*_c0_6*_c0_6)*chi0*phi
     X1 = Delta_theta0 - _c0_24 + _c0_39 - mu*pstar + _c0_24/M  # b16
     _c0_40 = 5*M
     _c0_41 = 4*M

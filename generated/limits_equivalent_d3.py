@@ -81,16 +81,16 @@ def _block(alpha, phi, tex):
     """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     _c0_0 = phi - 2
     _c0_1 = phi - 1
-    _c0_2 = _c0_1**3
+    _c0_2 = (_c0_1*_c0_1*_c0_1)
     _c0_3 = _c0_2**(-1.0)
     chi = (1/2)*_c0_0*_c0_3  # 5.1
     _c0_4 = _c0_1**(-1.0)
-    _c0_5 = _c0_1**4
+    _c0_5 = (_c0_1*_c0_1*_c0_1*_c0_1)
     _c0_6 = numpy.sqrt(phi)
     _c0_7 = 3*_c0_6 + 2
     R = (1/2)*_c0_4*(-_c0_5*_c0_7 - 20*phi)  # 2.10
     _c0_8 = _c0_1**2
-    phi_dR = (1/4)*_c0_3*_c0_6*(-3*_c0_1**6 - 6*_c0_1**5*_c0_6*_c0_7 + 40*_c0_1*phi**(3/2) - 40*_c0_6*_c0_8)
+    phi_dR = (1/4)*_c0_3*_c0_6*(-3*(_c0_1*_c0_1*_c0_1*_c0_1*_c0_1*_c0_1) - 6*(_c0_1*_c0_1*_c0_1*_c0_1*_c0_1)*_c0_6*_c0_7 + 40*_c0_1*(phi*numpy.sqrt(phi)) - 40*_c0_6*_c0_8)
     _c0_9 = 2*phi
     phi_dlnchi = _c0_4*phi*(5 - _c0_9)/_c0_0
     _c0_10 = alpha + 1
@@ -98,7 +98,7 @@ def _block(alpha, phi, tex):
     _c0_12 = _c0_10*_c0_11
     pstar = _c0_3*(_c0_12 + _c0_2)  # 3.15
     dpstar = (_c0_1*_c0_12 + _c0_10*phi*(-3*_c0_11 + 2*_c0_8) + _c0_5)/_c0_5
-    phi_dmu0 = _c0_9*(4 - phi)/(phi**4 - 4*phi**3 + 6*phi**2 - 4*phi + 1)  # 5.3
+    phi_dmu0 = _c0_9*(4 - phi)/((phi*phi*phi*phi) - 4*(phi*phi*phi) + 6*phi**2 - 4*phi + 1)  # 5.3
     _c0_13 = numpy.sqrt(2)
     lambda_ = (1/12)*numpy.pi*R*_c0_13/(phi*numpy.sqrt(tex))  # 2.20
     phi_dlnR = phi_dR/R
@@ -107,9 +107,9 @@ def _block(alpha, phi, tex):
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
-    theta = (u_theta + 1)**(-2.0)  # 2.18
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = lambda_/numpy.sqrt(theta)
     gamma = _c1_0
     _c1_1 = alpha - 1
@@ -128,7 +128,7 @@ def _block(alpha, phi, tex):
     nu4 = (1/60)*_c1_6*(12*_c1_8 + 27*one_m_alpha0 + 59)  # b11
     nu5 = (1/15)*_c1_6*(4*_c1_8 + 3*one_m_alpha0 + 1)  # b12
     nu6 = -1/20*_c1_6*(one_m_alpha0 - 1)*(4*one_m_alpha0 - 9)  # b13
-    relax_A = lambda_*(theta - 3)/theta**(3/2)
+    relax_A = lambda_*(theta - 3)/(theta*numpy.sqrt(theta))
     relax_C = -2*_c1_0 + beta_dzeta0 - zeta
     relax_ratio = relax_C/relax_A
     nu_kappa = -1/30*_c1_6*(33*alpha - 49)  # a7

@@ -67,14 +67,14 @@ def _block(mu, omega, phi, tex):
     _c0_0 = omega + 1
     _c0_1 = _c0_0**2
     _c0_2 = phi - 1
-    _c0_3 = _c0_2**3
+    _c0_3 = (_c0_2*_c0_2*_c0_2)
     _c0_4 = _c0_3**(-1.0)
     _c0_5 = phi**2
     _c0_6 = omega**2
     _c0_7 = _c0_5*_c0_6
     _c0_8 = _c0_2**2
     chi0 = _c0_4*(3*_c0_0*_c0_2*omega*phi - _c0_1*_c0_8 - 2*_c0_7)/_c0_1  # 5.2
-    _c0_9 = _c0_2**4
+    _c0_9 = (_c0_2*_c0_2*_c0_2*_c0_2)
     R = (1/2)*(_c0_9*(-3*numpy.sqrt(phi) - 2) - 20*phi)/_c0_2  # 2.10
     _c0_10 = omega*phi
     R0 = R + (1/500)*(R - 1)*(omega - 1)*(_c0_10*(5669*_c0_5 - 4548*phi + 1330) + 500)  # 2.21
@@ -85,12 +85,12 @@ def _block(mu, omega, phi, tex):
     _c0_14 = 3*phi
     dpstar = (_c0_12*(-_c0_11*_c0_14 + 2*_c0_8) + _c0_13*_c0_2 + _c0_9)/_c0_9
     _c0_15 = 4*phi
-    _c0_16 = phi**3
+    _c0_16 = (phi*phi*phi)
     _c0_17 = 3*omega
-    _c0_18 = omega**3
+    _c0_18 = (omega*omega*omega)
     _c0_19 = 3*_c0_6
     _c0_20 = 3*_c0_5
-    phi_dmu0 = phi*(-6*_c0_10 + _c0_14*_c0_6 - _c0_14 + _c0_15*_c0_18 - 2*_c0_16*_c0_18 + _c0_16*_c0_19 - _c0_16 + _c0_17*_c0_5 + _c0_17 + _c0_18*_c0_20 + _c0_18 + _c0_19 + _c0_20 - 9*_c0_7 + 1)/(-_c0_15 - 4*_c0_16 + 6*_c0_5 + phi**4 + 1)  # 5.3
+    phi_dmu0 = phi*(-6*_c0_10 + _c0_14*_c0_6 - _c0_14 + _c0_15*_c0_18 - 2*_c0_16*_c0_18 + _c0_16*_c0_19 - _c0_16 + _c0_17*_c0_5 + _c0_17 + _c0_18*_c0_20 + _c0_18 + _c0_19 + _c0_20 - 9*_c0_7 + 1)/(-_c0_15 - 4*_c0_16 + 6*_c0_5 + (phi*phi*phi*phi) + 1)  # 5.3
     lambda_ = (1/12)*numpy.sqrt(2)*numpy.pi*R/(phi*numpy.sqrt(tex))  # 2.20
     shift_T = 2*lambda_
     return {
@@ -98,18 +98,18 @@ def _block(mu, omega, phi, tex):
         'D0_2_lorentz': R*mu/(R0*lambda_*omega),
         'D_1_lorentz': R*mu*phi_dmu0/(R0*lambda_*omega),
         'D_2_lorentz': R*mu*phi_dmu0/(R0*lambda_*omega),
-        'DT_1_lorentz': R*mu**2*(chi0*omega**3*phi + 3*chi0*omega**2*phi + 3*chi0*omega*phi + chi0*phi - pstar)/(R0*lambda_*omega),
-        'DT_2_lorentz': R*mu**2*(chi0*omega**3*phi + 3*chi0*omega**2*phi + 3*chi0*omega*phi + chi0*phi - pstar)/(R0*lambda_*omega),
+        'DT_1_lorentz': R*mu**2*(chi0*(omega*omega*omega)*phi + 3*chi0*omega**2*phi + 3*chi0*omega*phi + chi0*phi - pstar)/(R0*lambda_*omega),
+        'DT_2_lorentz': R*mu**2*(chi0*(omega*omega*omega)*phi + 3*chi0*omega**2*phi + 3*chi0*omega*phi + chi0*phi - pstar)/(R0*lambda_*omega),
         'DU_1_lorentz': 1,
         'DU_2_lorentz': 1,
         'D0_1_brownian': 3*R*mu/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
-        'D0_2_brownian': 3*R*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
+        'D0_2_brownian': 3*R*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*((omega + 1)*(omega + 1)*(omega + 1)*(omega + 1)) + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
         'D_1_brownian': -3*R*dpstar*mu**2/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
-        'D_2_brownian': -3*R*dpstar*mu**2*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
+        'D_2_brownian': -3*R*dpstar*mu**2*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*((omega + 1)*(omega + 1)*(omega + 1)*(omega + 1)) + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
         'DT_1_brownian': mu*pstar/shift_T,
         'DT_2_brownian': mu*pstar/shift_T,
         'DU_1_brownian': -3*R*lambda_*mu/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
-        'DU_2_brownian': -3*R*lambda_*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*(omega + 1)**4 + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
+        'DU_2_brownian': -3*R*lambda_*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*((omega + 1)*(omega + 1)*(omega + 1)*(omega + 1)) + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
     }
 
 

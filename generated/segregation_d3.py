@@ -76,7 +76,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c0_1 = (1/2)*phi
     _c0_2 = 1 - _c0_1
     _c0_3 = 1 - phi
-    _c0_4 = _c0_3**3
+    _c0_4 = (_c0_3*_c0_3*_c0_3)
     _c0_5 = _c0_4**(-1.0)
     _c0_6 = _c0_2*_c0_5
     chi = _c0_6  # 5.1
@@ -100,13 +100,13 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     phi_dR = phi*(10*_c0_10 + _c0_19 - 3*_c0_21*_c0_8 + (3/4)*_c0_4/_c0_20)
     _c0_22 = R - 1
     _c0_23 = omega - 1
-    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*phi**3 + (133/50)*phi) + 1)
+    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*(phi*phi*phi) + (133/50)*phi) + 1)
     R0 = R + _c0_22*_c0_24  # 2.21
     phi_dR0 = _c0_22*_c0_23*omega*phi*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + phi_dR*(_c0_24 + 1)
     phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_7*phi
     _c0_25 = 6*phi
     _c0_26 = _c0_5*phi
-    _c0_27 = _c0_3**(-4.0)
+    _c0_27 = (1/(_c0_3*_c0_3*_c0_3*_c0_3))
     phi_dlnchi0 = phi*(_c0_12*_c0_25*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_26 + 6*_c0_18*_c0_27 + _c0_9)/chi0
     _c0_28 = alpha + 1
     _c0_29 = 2*_c0_28*_c0_6
@@ -115,7 +115,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     dpstar = _c0_30 + phi*(_c0_2*_c0_25*_c0_27*_c0_28 - _c0_26*_c0_28 + _c0_29)
     _c0_31 = 2 - phi
     _c0_32 = 3*_c0_15 - _c0_25 + 1
-    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
+    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - (omega*omega*omega)*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
     _c0_33 = numpy.sqrt(2)
     lambda_ = (1/12)*numpy.pi*R*_c0_33/(phi*numpy.sqrt(tex))  # 2.20
     _c0_34 = R**(-1.0)
@@ -128,9 +128,9 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
-    theta = (u_theta + 1)**(-2.0)  # 2.18
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     gamma = lambda_/numpy.sqrt(theta)
     one_m_alpha0 = 1 - alpha0
     # tau0_m1: root of its residual (2.29); tau0 - 1, tau0 = T0/T the temperature ratio
@@ -166,19 +166,19 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_7 = numpy.sqrt(numpy.pi)*chi0/numpy.sqrt(beta)
     _c2_8 = (4/3)*M*_c2_3*numpy.sqrt(_c2_5)*_c2_6**2*_c2_7
     zeta0 = _c2_8*s0  # 2.25
-    beta_dzeta0 = -1/6*_c2_7*(omega + 1)**2*(s0 - 2)*(2*beta*s0 - 4*beta - s0)/_c2_5**(3/2)
+    beta_dzeta0 = -1/6*_c2_7*(omega + 1)**2*(s0 - 2)*(2*beta*s0 - 4*beta - s0)/(_c2_5*numpy.sqrt(_c2_5))
     nu1 = _c2_8  # b3
-    _c2_9 = theta**3
+    _c2_9 = (theta*theta*theta)
     _c2_10 = tau0*theta
-    _c2_11 = theta**5
-    _c2_12 = theta**(11/2)
+    _c2_11 = (theta*theta*theta*theta*theta)
+    _c2_12 = (theta*theta*theta*theta*theta*numpy.sqrt(theta))
     _c2_13 = 2*lambda0
-    _c2_14 = theta**4
+    _c2_14 = (theta*theta*theta*theta)
     Delta_theta0 = -_c2_9*(_c2_10*lambda0 - _c2_10*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_11*_c2_13 - _c2_11*lambda_ + _c2_12*beta_dzeta0 - _c2_12*zeta0 + 3*_c2_14*lambda_)  # d4
-    relax_A = lambda_*(theta - 3)/theta**(3/2)
+    relax_A = lambda_*(theta - 3)/(theta*numpy.sqrt(theta))
     relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_13)
     relax_ratio = relax_C/relax_A
-    _c2_15 = theta**(7/2)
+    _c2_15 = (theta*theta*theta*numpy.sqrt(theta))
     _c2_16 = _c2_15*zeta0
     _c2_17 = _c2_13*_c2_9
     _c2_18 = theta**2
@@ -186,12 +186,12 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_20 = 2*lambda_*phi_dlnlam
     _c2_21 = Delta_theta0*_c2_20
     _c2_22 = _c2_20*tau0
-    phi_Delta_phi0 = -(Delta_theta0*_c2_19*theta**(9/2) + _c2_13*_c2_18*phi_dlnlam0 + _c2_14*_c2_21 + _c2_15*_c2_19*tau0 - _c2_16*phi_dlnchi0*tau0 - _c2_17*phi_dlnlam0*tau0 - _c2_18*_c2_22 - _c2_21*_c2_9 + _c2_22*_c2_9)/(_c2_15*beta_dzeta0 - _c2_16 - _c2_17)  # d5
+    phi_Delta_phi0 = -(Delta_theta0*_c2_19*(theta*theta*theta*theta*numpy.sqrt(theta)) + _c2_13*_c2_18*phi_dlnlam0 + _c2_14*_c2_21 + _c2_15*_c2_19*tau0 - _c2_16*phi_dlnchi0*tau0 - _c2_17*phi_dlnlam0*tau0 - _c2_18*_c2_22 - _c2_21*_c2_9 + _c2_22*_c2_9)/(_c2_15*beta_dzeta0 - _c2_16 - _c2_17)  # d5
     Phi_n = zeta*(-phi_dlnR + phi_dlnchi + 1)
     L11 = gamma0 + nu1
     shift_T = 2*gamma/theta + (1/2)*zeta
     _c2_23 = beta**(-1.0)
-    X1 = 4*_c2_4*_c2_6**3*chi0*phi - mu*pstar + _c2_23*(Delta_theta0*M*beta*theta - M + 1)/M  # b16
+    X1 = 4*_c2_4*(_c2_6*_c2_6*_c2_6)*chi0*phi - mu*pstar + _c2_23*(Delta_theta0*M*beta*theta - M + 1)/M  # b16
     _c2_24 = L11 - shift_T
     DT_1 = X1/_c2_24  # 4.11
     _c2_25 = L11**(-1.0)

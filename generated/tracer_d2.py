@@ -87,7 +87,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     M = _c0_0
     M0 = _c0_0*mu
     _c0_1 = 1 - phi
-    _c0_2 = _c0_1**(-2.0)
+    _c0_2 = (1/(_c0_1*_c0_1))
     _c0_3 = _c0_2*(1 - 7/16*phi)
     chi = _c0_3  # 5.1
     chi0 = (9/8)*_c0_2*omega*phi/(omega + 1) + _c0_1**(-1.0)  # 5.2
@@ -98,9 +98,9 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
-    theta = (u_theta + 1)**(-2.0)  # 2.18
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     gamma = lam/numpy.sqrt(theta)
     one_m_alpha0 = 1 - alpha0
     # tau0_m1: root of its residual (2.29); tau0 - 1, tau0 = T0/T the temperature ratio
@@ -141,7 +141,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     _c2_13 = _c2_12*_c2_9
     _c2_14 = _c2_13*_c2_6
     zeta0 = _c2_14*s0  # 2.25
-    _c2_15 = _c2_5**(-3/2)
+    _c2_15 = (1/(_c2_5*numpy.sqrt(_c2_5)))
     _c2_16 = 4*beta
     beta_dzeta0 = -1/4*_c2_15*_c2_9*(omega + 1)*(s0 - 2)*(-_c2_16 + 2*beta*s0 - s0)
     nu1 = _c2_14  # b3
@@ -151,7 +151,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     nu2 = _c2_12*_c2_19*_c2_8  # b4
     _c2_20 = M**2
     _c2_21 = M0**(-1.0)
-    _c2_22 = _c2_11*_c2_20*_c2_21*beta**(5/2)
+    _c2_22 = _c2_11*_c2_20*_c2_21*(beta*beta*numpy.sqrt(beta))
     nu3 = -_c2_19*_c2_22  # b5
     _c2_23 = beta**2
     _c2_24 = s0**2
@@ -159,11 +159,11 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     nu5 = (1/4)*_c2_13*_c2_17*(_c2_16*s0 + 4*_c2_24 - 3*s0 + 1)  # b12
     nu6 = -3/8*_c2_15*_c2_22*_c2_7*chi0*(1 - s0)*(9 - 4*s0)  # b13
     _c2_25 = tau0*theta
-    _c2_26 = theta**5
-    _c2_27 = theta**(11/2)
+    _c2_26 = (theta*theta*theta*theta*theta)
+    _c2_27 = (theta*theta*theta*theta*theta*numpy.sqrt(theta))
     _c2_28 = 2*lam0
-    Delta_theta0 = -theta**3*(-_c2_25*lam + 3*lam*tau0 + lam0*tau0*theta - 3*lam0)/(-_c2_26*_c2_28 - _c2_26*lam + _c2_27*beta_dzeta0 - _c2_27*zeta0 + 3*lam*theta**4)  # d4
-    relax_A = lam*(theta - 3)/theta**(3/2)
+    Delta_theta0 = -(theta*theta*theta)*(-_c2_25*lam + 3*lam*tau0 + lam0*tau0*theta - 3*lam0)/(-_c2_26*_c2_28 - _c2_26*lam + _c2_27*beta_dzeta0 - _c2_27*zeta0 + 3*lam*(theta*theta*theta*theta))  # d4
+    relax_A = lam*(theta - 3)/(theta*numpy.sqrt(theta))
     relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_28)
     relax_ratio = relax_C/relax_A
     _c2_29 = numpy.sqrt(2)
@@ -173,7 +173,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     L11 = gamma0 + nu1
     _c2_31 = tau0**2
     L12 = _c2_31*nu2
-    _c2_32 = M0**(-2.0)
+    _c2_32 = (1/(M0*M0))
     _c2_33 = 2/theta
     L21 = _c2_2*_c2_20*_c2_23*_c2_32*_c2_33*gamma0*(_c2_25 - 1) + nu5/_c2_31  # b15
     L22 = 3*gamma0 + nu4
@@ -184,7 +184,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     X1 = 2*_c2_34*_c2_4 - mu*pstar + _c2_36/(M*beta)  # b16
     _c2_37 = 2*M
     _c2_38 = _c2_37*alpha0
-    X2 = (3/2)*M**3*_c2_21*_c2_23*_c2_3**2*_c2_34*(_c2_37*beta + _c2_37 + _c2_38*beta + _c2_38 - 3) + _c2_32*_c2_35*_c2_36  # b17
+    X2 = (3/2)*(M*M*M)*_c2_21*_c2_23*_c2_3**2*_c2_34*(_c2_37*beta + _c2_37 + _c2_38*beta + _c2_38 - 3) + _c2_32*_c2_35*_c2_36  # b17
     _c2_39 = L11 - shift_T
     DT_1 = X1/_c2_39  # 4.11
     _c2_40 = L12*L21

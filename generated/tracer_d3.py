@@ -97,7 +97,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c0_1 = (1/2)*phi
     _c0_2 = 1 - _c0_1
     _c0_3 = 1 - phi
-    _c0_4 = _c0_3**3
+    _c0_4 = (_c0_3*_c0_3*_c0_3)
     _c0_5 = _c0_4**(-1.0)
     _c0_6 = _c0_2*_c0_5
     chi = _c0_6  # 5.1
@@ -121,13 +121,13 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     phi_dR = phi*(10*_c0_10 + _c0_19 - 3*_c0_21*_c0_8 + (3/4)*_c0_4/_c0_20)
     _c0_22 = R - 1
     _c0_23 = omega - 1
-    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*phi**3 + (133/50)*phi) + 1)
+    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*(phi*phi*phi) + (133/50)*phi) + 1)
     R0 = R + _c0_22*_c0_24  # 2.21
     phi_dR0 = _c0_22*_c0_23*omega*phi*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + phi_dR*(_c0_24 + 1)
     phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_7*phi
     _c0_25 = 6*phi
     _c0_26 = _c0_5*phi
-    _c0_27 = _c0_3**(-4.0)
+    _c0_27 = (1/(_c0_3*_c0_3*_c0_3*_c0_3))
     phi_dlnchi0 = phi*(_c0_12*_c0_25*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_26 + 6*_c0_18*_c0_27 + _c0_9)/chi0
     _c0_28 = alpha + 1
     _c0_29 = 2*_c0_28*_c0_6
@@ -136,7 +136,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     dpstar = _c0_30 + phi*(_c0_2*_c0_25*_c0_27*_c0_28 - _c0_26*_c0_28 + _c0_29)
     _c0_31 = 2 - phi
     _c0_32 = 3*_c0_15 - _c0_25 + 1
-    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - omega**3*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
+    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - (omega*omega*omega)*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
     _c0_33 = numpy.sqrt(2)
     lambda_ = (1/12)*numpy.pi*R*_c0_33/(phi*numpy.sqrt(tex))  # 2.20
     _c0_34 = R**(-1.0)
@@ -149,9 +149,9 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
-    theta = (u_theta + 1)**(-2.0)  # 2.18
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     gamma = lambda_/numpy.sqrt(theta)
     one_m_alpha0 = 1 - alpha0
     # tau0_m1: root of its residual (2.29); tau0 - 1, tau0 = T0/T the temperature ratio
@@ -193,7 +193,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_13 = _c2_12*_c2_9
     _c2_14 = (4/3)*_c2_13*_c2_6
     zeta0 = _c2_14*s0  # 2.25
-    _c2_15 = _c2_5**(-3/2)
+    _c2_15 = (1/(_c2_5*numpy.sqrt(_c2_5)))
     _c2_16 = _c2_15*_c2_9
     beta_dzeta0 = -1/6*_c2_16*(omega + 1)**2*(s0 - 2)*(2*beta*s0 - 4*beta - s0)
     nu1 = _c2_14  # b3
@@ -203,7 +203,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_19 = M**2
     _c2_20 = M0**(-1.0)
     _c2_21 = _c2_19*_c2_20
-    _c2_22 = _c2_11*_c2_21*_c2_8*beta**(5/2)
+    _c2_22 = _c2_11*_c2_21*_c2_8*(beta*beta*numpy.sqrt(beta))
     nu3 = -_c2_18*_c2_22  # b5
     _c2_23 = beta*s0
     _c2_24 = beta**2
@@ -211,17 +211,17 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     nu4 = (2/15)*_c2_12*_c2_16*(33*_c2_23 + 30*_c2_24 + 12*_c2_25 + 16*beta - 6*s0 + 13)  # b11
     nu5 = (4/15)*_c2_13*_c2_17*(5*_c2_23 + 4*_c2_25 - 2*s0 + 1)  # b12
     nu6 = -2/5*_c2_15*_c2_22*(1 - s0)*(9 - 4*s0)  # b13
-    _c2_26 = theta**3
+    _c2_26 = (theta*theta*theta)
     _c2_27 = tau0*theta
-    _c2_28 = theta**5
-    _c2_29 = theta**(11/2)
+    _c2_28 = (theta*theta*theta*theta*theta)
+    _c2_29 = (theta*theta*theta*theta*theta*numpy.sqrt(theta))
     _c2_30 = 2*lambda0
-    _c2_31 = theta**4
+    _c2_31 = (theta*theta*theta*theta)
     Delta_theta0 = -_c2_26*(_c2_27*lambda0 - _c2_27*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_28*_c2_30 - _c2_28*lambda_ + _c2_29*beta_dzeta0 - _c2_29*zeta0 + 3*_c2_31*lambda_)  # d4
-    relax_A = lambda_*(theta - 3)/theta**(3/2)
+    relax_A = lambda_*(theta - 3)/(theta*numpy.sqrt(theta))
     relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_30)
     relax_ratio = relax_C/relax_A
-    _c2_32 = theta**(7/2)
+    _c2_32 = (theta*theta*theta*numpy.sqrt(theta))
     _c2_33 = _c2_32*zeta0
     _c2_34 = _c2_26*_c2_30
     _c2_35 = theta**2
@@ -229,7 +229,7 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_37 = 2*lambda_*phi_dlnlam
     _c2_38 = Delta_theta0*_c2_37
     _c2_39 = _c2_37*tau0
-    phi_Delta_phi0 = -(Delta_theta0*_c2_36*theta**(9/2) - _c2_26*_c2_38 + _c2_26*_c2_39 + _c2_30*_c2_35*phi_dlnlam0 + _c2_31*_c2_38 + _c2_32*_c2_36*tau0 - _c2_33*phi_dlnchi0*tau0 - _c2_34*phi_dlnlam0*tau0 - _c2_35*_c2_39)/(_c2_32*beta_dzeta0 - _c2_33 - _c2_34)  # d5
+    phi_Delta_phi0 = -(Delta_theta0*_c2_36*(theta*theta*theta*theta*numpy.sqrt(theta)) - _c2_26*_c2_38 + _c2_26*_c2_39 + _c2_30*_c2_35*phi_dlnlam0 + _c2_31*_c2_38 + _c2_32*_c2_36*tau0 - _c2_33*phi_dlnchi0*tau0 - _c2_34*phi_dlnlam0*tau0 - _c2_35*_c2_39)/(_c2_32*beta_dzeta0 - _c2_33 - _c2_34)  # d5
     _c2_40 = numpy.sqrt(2)
     _c2_41 = alpha + 1
     nu_kappa = (8/15)*_c2_40*_c2_41*_c2_7*chi*(49/16 - 33/16*alpha)  # a7
@@ -241,19 +241,19 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_43 = tau0**2
     L12 = _c2_43*nu2
     _c2_44 = 2/theta
-    _c2_45 = M0**(-2.0)
+    _c2_45 = (1/(M0*M0))
     _c2_46 = _c2_19*_c2_24*_c2_45
     L21 = _c2_2*_c2_44*_c2_46*gamma0*(_c2_27 - 1) + nu5/_c2_43  # b15
     L22 = 3*gamma0 + nu4
     shift_T = _c2_44*gamma + (1/2)*zeta
-    _c2_47 = _c2_10**3*chi0*phi
+    _c2_47 = (_c2_10*_c2_10*_c2_10)*chi0*phi
     _c2_48 = beta**(-1.0)
     _c2_49 = M*beta
     _c2_50 = Delta_theta0*_c2_49*theta - M + 1
     X1 = 4*_c2_4*_c2_47 - mu*pstar + _c2_48*_c2_50/M  # b16
     _c2_51 = 2*M
     _c2_52 = _c2_51*alpha0
-    X2 = (12/5)*M**3*_c2_20*_c2_24*_c2_3**2*_c2_47*(_c2_51*beta + _c2_51 + _c2_52*beta + _c2_52 - 3) + _c2_45*_c2_49*_c2_50  # b17
+    X2 = (12/5)*(M*M*M)*_c2_20*_c2_24*_c2_3**2*_c2_47*(_c2_51*beta + _c2_51 + _c2_52*beta + _c2_52 - 3) + _c2_45*_c2_49*_c2_50  # b17
     _c2_53 = L11 - shift_T
     DT_1 = X1/_c2_53  # 4.11
     _c2_54 = L12*L21

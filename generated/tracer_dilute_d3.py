@@ -96,9 +96,9 @@ def _block(mu, omega, alpha, alpha0, lam):
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + u_theta**3 + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu)
-    theta = (u_theta + 1)**(-2.0)  # 2.18
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     gamma = lam/numpy.sqrt(theta)
     one_m_alpha0 = 1 - alpha0
     # tau0_m1: root of its residual (2.29); tau0 - 1, tau0 = T0/T the temperature ratio
@@ -137,7 +137,7 @@ def _block(mu, omega, alpha, alpha0, lam):
     _c2_10 = _c2_7*_c2_9
     _c2_11 = (4/3)*_c2_10*_c2_5
     zeta0 = _c2_11*s0  # 2.25
-    _c2_12 = _c2_4**(-3/2)
+    _c2_12 = (1/(_c2_4*numpy.sqrt(_c2_4)))
     _c2_13 = _c2_12*_c2_7
     beta_dzeta0 = -1/6*_c2_13*(omega + 1)**2*(s0 - 2)*(2*beta*s0 - 4*beta - s0)
     nu1 = _c2_11  # b3
@@ -145,7 +145,7 @@ def _block(mu, omega, alpha, alpha0, lam):
     _c2_15 = (2/3)*_c2_14
     nu2 = _c2_10*_c2_15  # b4
     _c2_16 = M**2
-    _c2_17 = _c2_16*_c2_6*_c2_8*beta**(5/2)/M0
+    _c2_17 = _c2_16*_c2_6*_c2_8*(beta*beta*numpy.sqrt(beta))/M0
     nu3 = -_c2_15*_c2_17  # b5
     _c2_18 = beta*s0
     _c2_19 = beta**2
@@ -153,17 +153,17 @@ def _block(mu, omega, alpha, alpha0, lam):
     nu4 = (2/15)*_c2_13*_c2_9*(33*_c2_18 + 30*_c2_19 + 12*_c2_20 + 16*beta - 6*s0 + 13)  # b11
     nu5 = (4/15)*_c2_10*_c2_14*(5*_c2_18 + 4*_c2_20 - 2*s0 + 1)  # b12
     nu6 = -2/5*_c2_12*_c2_17*(1 - s0)*(9 - 4*s0)  # b13
-    _c2_21 = theta**3
+    _c2_21 = (theta*theta*theta)
     _c2_22 = tau0*theta
-    _c2_23 = theta**5
-    _c2_24 = theta**(11/2)
-    _c2_25 = theta**4
+    _c2_23 = (theta*theta*theta*theta*theta)
+    _c2_24 = (theta*theta*theta*theta*theta*numpy.sqrt(theta))
+    _c2_25 = (theta*theta*theta*theta)
     _c2_26 = 2*lambda0
     Delta_theta0 = -_c2_21*(-_c2_22*lam + 3*lam*tau0 + lambda0*tau0*theta - 3*lambda0)/(-_c2_23*_c2_26 - _c2_23*lam + _c2_24*beta_dzeta0 - _c2_24*zeta0 + 3*_c2_25*lam)  # d4
-    relax_A = lam*(theta - 3)/theta**(3/2)
+    relax_A = lam*(theta - 3)/(theta*numpy.sqrt(theta))
     relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_26)
     relax_ratio = relax_C/relax_A
-    _c2_27 = theta**(7/2)
+    _c2_27 = (theta*theta*theta*numpy.sqrt(theta))
     _c2_28 = theta**2
     _c2_29 = 2*lam
     phi_Delta_phi0 = -(2*Delta_theta0*_c2_21*lam - Delta_theta0*_c2_25*_c2_29 - _c2_21*_c2_29*tau0 + 2*_c2_21*lambda0*tau0 - _c2_26*_c2_28 + 2*_c2_28*lam*tau0)/(-_c2_21*_c2_26 + _c2_27*beta_dzeta0 - _c2_27*zeta0)  # d5
@@ -175,7 +175,7 @@ def _block(mu, omega, alpha, alpha0, lam):
     _c2_31 = tau0**2
     L12 = _c2_31*nu2
     _c2_32 = 2/theta
-    _c2_33 = M0**(-2.0)
+    _c2_33 = (1/(M0*M0))
     _c2_34 = _c2_16*_c2_19*_c2_33
     L21 = _c2_2*_c2_32*_c2_34*gamma0*(_c2_22 - 1) + nu5/_c2_31  # b15
     L22 = 3*gamma0 + nu4

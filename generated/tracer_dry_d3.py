@@ -74,11 +74,11 @@ def _block(mu, omega, alpha, alpha0, phi):
     _c0_1 = (1/2)*phi
     _c0_2 = 1 - _c0_1
     _c0_3 = 1 - phi
-    _c0_4 = _c0_3**(-3.0)
+    _c0_4 = (1/(_c0_3*_c0_3*_c0_3))
     _c0_5 = _c0_2*_c0_4
     chi = _c0_5  # 5.1
     _c0_6 = _c0_3**(-1.0)
-    _c0_7 = _c0_3**(-2.0)
+    _c0_7 = (1/(_c0_3*_c0_3))
     _c0_8 = _c0_7*phi
     _c0_9 = omega + 1
     _c0_10 = _c0_9**(-1.0)
@@ -92,7 +92,7 @@ def _block(mu, omega, alpha, alpha0, phi):
     phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_6*phi
     _c0_17 = 6*phi
     _c0_18 = _c0_4*phi
-    _c0_19 = _c0_3**(-4.0)
+    _c0_19 = (1/(_c0_3*_c0_3*_c0_3*_c0_3))
     phi_dlnchi0 = phi*(_c0_10*_c0_17*_c0_4*omega + _c0_12*_c0_7 + 4*_c0_15*_c0_18 + 6*_c0_16*_c0_19 + _c0_7)/chi0
     _c0_20 = alpha + 1
     _c0_21 = 2*_c0_20*_c0_5
@@ -101,7 +101,7 @@ def _block(mu, omega, alpha, alpha0, phi):
     dpstar = _c0_22 + phi*(_c0_17*_c0_19*_c0_2*_c0_20 - _c0_18*_c0_20 + _c0_21)
     _c0_23 = 2 - phi
     _c0_24 = 3*_c0_13 - _c0_17 + 1
-    phi_dmu0 = phi*(_c0_11*_c0_8 + 3*_c0_14*(2*_c0_23*_c0_4*phi + _c0_23*_c0_7 - _c0_6 - _c0_8) + 3*_c0_6*omega + _c0_6 - omega**3*(_c0_18*(_c0_17 - 6) + 3*_c0_19*_c0_24*phi + _c0_24*_c0_4 - 2*_c0_6))  # 5.3
+    phi_dmu0 = phi*(_c0_11*_c0_8 + 3*_c0_14*(2*_c0_23*_c0_4*phi + _c0_23*_c0_7 - _c0_6 - _c0_8) + 3*_c0_6*omega + _c0_6 - (omega*omega*omega)*(_c0_18*(_c0_17 - 6) + 3*_c0_19*_c0_24*phi + _c0_24*_c0_4 - 2*_c0_6))  # 5.3
     zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*_c0_20*chi*(1 - alpha)  # 2.17
     # tau0: root of its residual; T0/T of the homogeneous cooling state (zeta0 = zeta)
     def _residual_tau0(tau0):
@@ -119,8 +119,8 @@ def _block(mu, omega, alpha, alpha0, phi):
         _r1_11 = (4/3)*_r1_10
         _r1_12 = _r1_11*_r1_9 + zeta
         _r1_13 = mu/tau0**2
-        return -_r1_12*tau0, -_r1_12 + tau0*((2/3)*M*_r1_0*_r1_4*_r1_5*_r1_6*_r1_8*chi0/(_r1_3*tau0**(3/2)) - M*_r1_1*_r1_11*_r1_3*_r1_4*_r1_5*_r1_6*chi0*(-M*_r1_13 - _r1_13*_r1_7) - 2/3*_r1_9/_r1_10)
-    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(2*M0*((1/2)*alpha0 + 1/2)/(-M*((1/2)*alpha0 + 1/2) + 1), (9/16)*mu*zeta**2/(numpy.pi*M**2*chi0**2*(alpha0 + 1)**2*((1/2)*omega + 1/2)**4*(-M*((1/2)*alpha0 + 1/2) + 1)**2)) + 0.0 * mu)
+        return -_r1_12*tau0, -_r1_12 + tau0*((2/3)*M*_r1_0*_r1_4*_r1_5*_r1_6*_r1_8*chi0/(_r1_3*(tau0*numpy.sqrt(tau0))) - M*_r1_1*_r1_11*_r1_3*_r1_4*_r1_5*_r1_6*chi0*(-M*_r1_13 - _r1_13*_r1_7) - 2/3*_r1_9/_r1_10)
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(2*M0*((1/2)*alpha0 + 1/2)/(-M*((1/2)*alpha0 + 1/2) + 1), (9/16)*mu*zeta**2/(numpy.pi*M**2*chi0**2*(alpha0 + 1)**2*(((1/2)*omega + 1/2)*((1/2)*omega + 1/2)*((1/2)*omega + 1/2)*((1/2)*omega + 1/2))*(-M*((1/2)*alpha0 + 1/2) + 1)**2)) + 0.0 * mu)
     beta = mu/tau0  # 2.28
     _c1_0 = M*alpha0
     _c1_1 = M + _c1_0
@@ -134,13 +134,13 @@ def _block(mu, omega, alpha, alpha0, phi):
     _c1_9 = M*_c1_5*_c1_6*_c1_8*chi0/numpy.sqrt(beta)
     _c1_10 = (4/3)*_c1_4*_c1_9
     zeta0 = -_c1_10*_c1_2  # 2.25
-    beta_dzeta0 = beta*((2/3)*M*_c1_2*_c1_4*_c1_5*_c1_6*_c1_8*chi0/beta**(3/2) - _c1_1*_c1_10 - 2/3*_c1_2*_c1_9/_c1_4)
+    beta_dzeta0 = beta*((2/3)*M*_c1_2*_c1_4*_c1_5*_c1_6*_c1_8*chi0/(beta*numpy.sqrt(beta)) - _c1_1*_c1_10 - 2/3*_c1_2*_c1_9/_c1_4)
     nu1 = _c1_10  # b3
     phi_Delta_phi0 = tau0*(-phi_dlnchi*zeta + phi_dlnchi0*zeta0)/beta_dzeta0
     Phi_n = zeta*(phi_dlnchi + 1)
     _c1_11 = beta**(-1.0)
     _c1_12 = M0*_c1_5
-    X1 = 4*_c1_12*_c1_7**3*chi0*phi - mu*pstar + _c1_11*(1 - M)/M  # b16
+    X1 = 4*_c1_12*(_c1_7*_c1_7*_c1_7)*chi0*phi - mu*pstar + _c1_11*(1 - M)/M  # b16
     _c1_13 = nu1 - zeta
     DT_1 = X1/_c1_13
     _c1_14 = (nu1 - 1/2*zeta)**(-1.0)

@@ -18,6 +18,6 @@ def test_bench_evaluate_runs_tiny(capsys):
     assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 11
     assert "hand-written numpy (paper)" in names
     assert "compiled C -O3" in names and "compiled C -O3 -march=native" in names
-    assert "compiled C -O3, powers as *" in names
+    assert "compiled C -O3, libm pow" in names
     assert all(np.isfinite(t) and t > 0 for _, t in rows)
     assert "x generated" in capsys.readouterr().out

@@ -92,10 +92,11 @@ def test_general_scene_matches_numpy(general_source, cache, points):
     _check_against_numpy(ev(**points), tracer_d3.evaluate(**points), points)
 
 
-def test_general_scene_with_powers_as_products(cache, points):
-    """x*x*sqrt(x) instead of pow(x, 2.5): other roundings, the same tolerances."""
-    src = ccodegen.c_source(model.general_scene(), "tests", expand_powers=True)
-    assert src.count("pow(") == 1  # only x**(1/3) of the Newton start of 2.18 is left
+def test_general_scene_with_libm_pow(cache, points):
+    """pow(x, 2.5) instead of x*x*sqrt(x) (the numpy module's products): other roundings, the
+    same tolerances."""
+    src = ccodegen.c_source(model.general_scene(), "tests", expand_powers=False)
+    assert src.count("pow(") > 10
     ev = compiled.load_source(src, cache=cache)
     _check_against_numpy(ev(**points), tracer_d3.evaluate(**points), points, bitwise=False)
 

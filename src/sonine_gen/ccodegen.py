@@ -4,12 +4,14 @@ The C file computes what the numpy module of the same scene computes, from the s
 :func:`sonine_gen.codegen.evaluation_plan` (pruned steps, the same CSE blocks, the roots by
 the monotone Newton rule of ``_monotone_newton``), one point at a time in a loop.  The
 arithmetic follows the numpy module operation for operation where C allows it: x**2 is
-x*x (numpy: square), x**-1 is 1.0/x, x**(+-1/2) is sqrt, other powers are ``pow`` with a
-double exponent (x**(1/3) stays ``pow(x, 1.0/3.0)``, not ``cbrt``, as in numpy; with
-``expand_powers`` small integer and half-integer powers become products instead); every
+x*x (numpy: square), x**-1 is 1.0/x, x**(+-1/2) is sqrt, small integer and half-integer
+powers are products of x and sqrt(x) in the same order as the numpy printer writes them
+(``expand_powers``, default; off: ``pow`` with a double exponent), other powers ``pow``
+(x**(1/3) stays ``pow(x, 1.0/3.0)``, not ``cbrt``, as in numpy); every
 number is a double literal, so no integer arithmetic (``1/2``) can occur; pi and the other
 constants are the float64 that numpy uses (no ``M_PI``: not C99).  What remains different
-is the last bit of ``pow`` (numpy's SIMD power against libm's); see tests/test_compiled.py.
+is the last bit of the remaining ``pow`` calls (numpy's SIMD power against libm's) and of
+sqrt-free libm functions; see tests/test_compiled.py.
 
 Compiled and loaded by :mod:`sonine_gen.compiled`; not written into ``generated/``.
 """
@@ -22,6 +24,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter, known_functions_C99
 from sympy.printing.precedence import PRECEDENCE
 
+from . import codegen
 from .codegen import Assignment, _count_ops, evaluation_plan
 from .scene import Scene
 
@@ -47,8 +50,9 @@ _LIBM = {v for v in known_functions_C99.values() if isinstance(v, str)} | {
     "abs", "pow", "sqrt", "fmin", "fmax", "fabs", "cbrt", "errno", "INFINITY", "NAN", "HUGE_VAL"}
 
 
-#: largest |exponent| written as a product by ``expand_powers`` (the scenes use up to 11/2)
-MAX_EXPANDED = 8
+#: largest |exponent| written as a product by ``expand_powers``: the numpy printer's, so that
+#: by default both evaluate the same operations (codegen.MAX_EXPANDED)
+MAX_EXPANDED = codegen.MAX_EXPANDED
 
 
 class _CPrinter(C99CodePrinter):
@@ -58,7 +62,7 @@ class _CPrinter(C99CodePrinter):
 
     reserved_words = C99CodePrinter.reserved_words | _LIBM
 
-    def __init__(self, expand_powers: bool = False):
+    def __init__(self, expand_powers: bool = True):
         super().__init__({"math_macros": {}})
         self.expand_powers = expand_powers
 
@@ -106,7 +110,7 @@ def entry_point(scene_name: str) -> str:
     return f"{scene_name}_evaluate"
 
 
-def c_source(scene: Scene, producer: str, *, expand_powers: bool = False) -> str:
+def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
     """The C99 source of ``scene``: ``int <scene>_evaluate(long n, const double *const *in,
     double *const *out)`` evaluates n points; ``in[j][i]`` is input j (the scene's input
     order) at point i, ``out[k][i]`` output k (``OUTPUT_KEYS`` order).  Returns 0, or r > 0

@@ -28,8 +28,26 @@ HEADER = '''\
 '''
 
 
+#: largest |exponent| of an integer or half-integer power written as a product (the scenes
+#: use up to 11/2): numpy's ``**`` is a libm ``pow`` call per element except for the exponents
+#: 2, -1, 1/2 it special-cases, and a product is several times cheaper (docs/performance.md)
+MAX_EXPANDED = 6
+
+
 class _Printer(NumPyPrinter):
-    """NumPy printer with elementwise Min/Max (SymPy prints amin/amax over an axis)."""
+    """NumPy printer with elementwise Min/Max (SymPy prints amin/amax over an axis) and small
+    integer and half-integer powers as products of the base and numpy.sqrt of it."""
+
+    def _print_Pow(self, expr, rational=False):
+        b, e = expr.base, expr.exp
+        twice = 2 * e
+        if not (twice.is_Integer and 2 < abs(twice) <= 2 * MAX_EXPANDED and e != -1 and e != 2):
+            return super()._print_Pow(expr, rational=rational)
+        base = self.parenthesize(b, 60, strict=True)  # 60: PRECEDENCE["Mul"], binds the product
+        k = abs(int(twice))
+        factors = [base] * (k // 2) + ([f"numpy.sqrt({self._print(b)})"] if k % 2 else [])
+        prod = "(" + "*".join(factors) + ")"
+        return f"(1/{prod})" if e < 0 else prod
 
     def _print_Min(self, expr):
         return self._nested("numpy.minimum", expr.args)

@@ -155,7 +155,7 @@ def load_source(source: str, *, native: bool = False, cache: str | Path | None =
     return CompiledEvaluator(lib, seconds)
 
 
-def scene_source(scene_name: str, *, expand_powers: bool = False) -> str:
+def scene_source(scene_name: str, *, expand_powers: bool = True) -> str:
     """C source of a scene of ``derivations/model.py`` (its SCENES list); needs a source
     checkout (the derivations are not installed)."""
     if not (_DERIVATIONS / "model.py").exists():
@@ -170,7 +170,7 @@ def scene_source(scene_name: str, *, expand_powers: bool = False) -> str:
     return ccodegen.c_source(scenes[scene_name](), PRODUCER, expand_powers=expand_powers)
 
 
-def load(scene_name: str, *, native: bool = False, expand_powers: bool = False,
+def load(scene_name: str, *, native: bool = False, expand_powers: bool = True,
          cache: str | Path | None = None) -> CompiledEvaluator:
     """Compiled ``evaluate`` of the scene ``scene_name`` (e.g. "tracer_d3", "segregation_d3");
     ``expand_powers``: small powers as products, not ``pow`` (:func:`ccodegen.c_source`)."""
