@@ -385,6 +385,13 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     zeta, zeta0_of_beta, beta_ = _zeta_steps(m)
     eps = define("eps", zeta / (2 * lam_), "2.20.1", latex=r"\varepsilon")
     u = pos("u_theta")
+    # guess: the closed form of v^3 - v = eps (v = 1 + u = theta^(-1/2)), trigonometric below
+    # the discriminant's zero eps = 2/(3 sqrt 3), hyperbolic above (the printed Cardano form
+    # 2.20.1 loses 1e-16/eps^2, docs/accuracy.md), and u = eps/(v (v + 1)) without cancellation
+    z = define("z_theta", 3 * sp.sqrt(3) / 2 * eps, latex="z_\\theta")
+    # (both branches equal 1 at z = 1, so their sum minus 1 is each one on its side: no branch)
+    v_closed = 2 / sp.sqrt(3) * (sp.cos(sp.acos(sp.Min(z, 1)) / 3) + sp.cosh(sp.acosh(sp.Max(z, 1)) / 3) - 1)
+    v_theta = define("v_theta_guess", v_closed, latex=r"v_\theta")
     steps.append(
         Root(
             u,
@@ -393,6 +400,7 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
             doc="theta = (1+u)^-2 solves 2.18",
             label="2.18",
             latex=r"u_\theta",
+            guess=eps / (v_theta * (v_theta + 1)),
         )
     )
     th = define("theta", 1 / (1 + u) ** 2, "2.18", latex=r"\theta", kind=pos)
@@ -406,18 +414,34 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     define("one_m_alpha0", 1 - alpha0, latex=r"1-\alpha_0")
     gamma0_ = lam0 / sp.sqrt(th)
     c = M * (1 + alpha0) / 2
+    zeta0_x = _elastic_bracket(zeta0_of_beta, m, beta_, x, 1 + x).subs(beta_, mu / (1 + x))
+    # max(1/theta, c mu/(1 - c)) - 1, with c (1 + mu) = (1 + alpha0)/2 and 1 - c = M0 + M (1 - alpha0)/2
+    start_x = sp.Max(u * (u + 2), -(1 - alpha0) / (2 * (M0 + M * (1 - alpha0) / 2)))
+    # guess: the residual is P(x) [(1 - alpha0) + a x] + 2 gamma0* (x - u(u+2)) with P = K
+    # sqrt(1 + (1 + x)/mu) slowly varying (2.27); with P frozen at the start it is linear in x
+    a_lin = S["one_m_alpha0"] + (1 + alpha0) * M0
+    P_x = sp.factor((1 + x) * zeta0_x / (S["one_m_alpha0"] + a_lin * x))
+    assert not P_x.has(S["one_m_alpha0"]), "the residual's form assumed for the guess"
+    start_x = define("tau0_m1_start", start_x, latex=r"(\tau_0 - 1)_\mathrm{start}")
+    P_s = define("P_start", P_x.subs(x, start_x), latex=r"P_\mathrm{start}")
+
+    def linear_root(P):  # root of the residual with P frozen
+        return (2 * gamma0_ * u * (u + 2) - P * S["one_m_alpha0"]) / (P * a_lin + 2 * gamma0_)
+
+    # P taken at the first such root: its error is then of second order in the variation of P
+    guess1 = define("tau0_m1_guess1", linear_root(P_s), latex=r"(\tau_0 - 1)_1")
+    guess_x = define("tau0_m1_guess", linear_root(P_x.subs(x, guess1)), latex=r"(\tau_0 - 1)_2")
     steps.append(
         Root(
             x,
-            # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta): convex and increasing in tau0
-            # at the root (docs/steady_state.md); its unique positive root is physical.
-            ((1 + x) * _elastic_bracket(zeta0_of_beta, m, beta_, x, 1 + x) + 2 * gamma0_ * (x - u * (u + 2)))
-            .subs(beta_, mu / (1 + x)),
-            # max(1/theta, c mu/(1 - c)) - 1, with c (1 + mu) = (1 + alpha0)/2 and 1 - c = M0 + M (1 - alpha0)/2
-            sp.Max(u * (u + 2), -(1 - alpha0) / (2 * (M0 + M * (1 - alpha0) / 2))),
+            # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta): convex in tau0 on tau0 > 0 and
+            # increasing at the root (docs/steady_state.md); its unique positive root is physical.
+            (1 + x) * zeta0_x + 2 * gamma0_ * (x - u * (u + 2)),
+            start_x,
             doc="tau0 - 1, tau0 = T0/T the temperature ratio",
             label="2.29",
             latex=r"\tau_0 - 1",
+            guess=guess_x,
         )
     )
     define("tau0", 1 + x, "2.29", latex=r"\tau_0", kind=pos)

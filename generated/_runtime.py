@@ -65,14 +65,21 @@ def _chunked(block, args, shape, keys, chunk=CHUNK):
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
-def _monotone_newton(fun, x, maxiter=200):
+def _monotone_newton(fun, x, maxiter=200, guess=None):
     """Newton's method for f(x) = 0 from a start to the right of the root of a function
     that is convex and increasing there: the iterates decrease monotonically to the root.
     ``fun(x)`` returns (f, f').  An element stops once its step is at rounding level or
     once the step turns non-positive: in exact arithmetic every step is positive, so a
     non-positive one means the rounding noise of f has been reached (without this test an
     element can cycle between two neighbouring floats).  Elements stop independently, so a
-    result does not depend on the other elements of the batch."""
+    result does not depend on the other elements of the batch.  With ``guess`` (Root.guess),
+    one Newton step from it replaces ``x`` where it lands left of ``x`` with a positive slope
+    (for a residual convex between guess and root, at or right of the root)."""
+    if guess is not None:
+        with numpy.errstate(all="ignore"):  # a guess outside the domain is simply not used
+            f, fp = fun(guess)
+            g = guess - f / fp
+        x = numpy.where((fp > 0.0) & (g < x), g, x)
     done = numpy.zeros(numpy.shape(x), dtype=bool)
     for _ in range(maxiter):
         f, fp = fun(x)

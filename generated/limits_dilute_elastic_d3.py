@@ -85,23 +85,23 @@ def _block(mu, omega, lam):
     M0 = _c0_1*mu
     _c0_2 = mu**(-1.0)
     lambda0 = _c0_2*lam*omega  # 3.10b
-    _c0_3 = numpy.sqrt(mu)
+    _c0_3 = numpy.sqrt(_c0_0)
     _c0_4 = numpy.sqrt(numpy.pi)
     _c0_5 = _c0_4*(omega + 1)**2
-    _c0_6 = _c0_5/(_c0_0*numpy.sqrt(_c0_0))
-    beta_dzeta0 = -4/3*_c0_3*_c0_6
-    _c0_7 = numpy.sqrt(_c0_0)
-    _c0_8 = M/_c0_3
-    _c0_9 = _c0_5*_c0_8
-    nu1 = (2/3)*_c0_7*_c0_9  # b3
-    _c0_10 = _c0_7**(-1.0)
-    _c0_11 = _c0_10*_c0_9
+    _c0_6 = numpy.sqrt(mu)
+    _c0_7 = M/_c0_6
+    _c0_8 = _c0_5*_c0_7
+    P_start = (2/3)*_c0_3*_c0_8
+    _c0_9 = _c0_5/(_c0_0*numpy.sqrt(_c0_0))
+    beta_dzeta0 = -4/3*_c0_6*_c0_9
+    _c0_10 = _c0_3**(-1.0)
+    _c0_11 = _c0_10*_c0_8
     nu2 = (1/3)*_c0_11  # b4
     _c0_12 = M**2*(mu*mu*numpy.sqrt(mu))/M0
     nu3 = -1/3*_c0_10*_c0_12*_c0_5  # b5
-    nu4 = (1/15)*_c0_6*_c0_8*(30*mu**2 + 16*mu + 13)  # b11
+    nu4 = (1/15)*_c0_7*_c0_9*(30*mu**2 + 16*mu + 13)  # b11
     nu5 = (2/15)*_c0_11  # b12
-    nu6 = -9/5*_c0_12*_c0_6  # b13
+    nu6 = -9/5*_c0_12*_c0_9  # b13
     _c0_13 = -lam + lambda0
     _c0_14 = 2*lam
     _c0_15 = beta_dzeta0 - 2*lambda0
@@ -111,7 +111,7 @@ def _block(mu, omega, lam):
     relax_ratio = relax_C/relax_A
     _c0_16 = numpy.sqrt(2)
     a_star = 15/(16*_c0_16*_c0_4 + 15*lam)  # a5
-    L11 = lambda0 + nu1
+    L11 = P_start + lambda0
     L22 = 3*lambda0 + nu4
     shift_T = _c0_14
     _c0_17 = -mu
@@ -152,7 +152,7 @@ def _block(mu, omega, lam):
         'gamma0': lambda0,
         'zeta': 0,
         'zeta0': 0,
-        'nu1': nu1,
+        'nu1': P_start,
         'nu2': nu2,
         'nu3': nu3,
         'nu4': nu4,

@@ -55,7 +55,7 @@ from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_equivalent_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 240  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 260  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -79,11 +79,14 @@ def _block(alpha, lam):
     """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
     zeta = (2/3)*numpy.sqrt(2)*numpy.sqrt(numpy.pi)*(1 - alpha**2)  # 2.17
     eps = (1/2)*zeta/lam  # 2.20.1
+    _c0_0 = numpy.sqrt(3)
+    z_theta = (3/2)*_c0_0*eps
+    v_theta_guess = (2/3)*_c0_0*(numpy.cos((1/3)*numpy.arccos(numpy.minimum(1, z_theta))) + numpy.cosh((1/3)*numpy.arccosh(numpy.maximum(1, z_theta))) - 1)
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
         return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
-    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha)
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha, guess=eps/(v_theta_guess*(v_theta_guess + 1)) + 0.0 * alpha)
     theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = lam/numpy.sqrt(theta)
     gamma = _c1_0

@@ -85,7 +85,7 @@ def _block(mu, omega):
     _c0_3 = numpy.sqrt(numpy.pi)
     _c0_4 = _c0_3*(omega + 1)**2
     _c0_5 = M*_c0_4/numpy.sqrt(mu)
-    nu1 = (2/3)*_c0_2*_c0_5  # b3
+    P_start = (2/3)*_c0_2*_c0_5
     _c0_6 = _c0_2**(-1.0)
     _c0_7 = _c0_5*_c0_6
     nu2 = (1/3)*_c0_7  # b4
@@ -98,9 +98,9 @@ def _block(mu, omega):
     _c0_10 = mu**(-1.0)
     X1 = -_c0_10 - mu + _c0_10/M  # b16
     X2 = M*mu*(1 - M)/M0**2  # b17
-    _c0_11 = nu1**(-1.0)
+    _c0_11 = P_start**(-1.0)
     DT_1 = X1*_c0_11  # 4.11
-    _c0_12 = nu1*nu4 - nu2*nu5
+    _c0_12 = P_start*nu4 - nu2*nu5
     _c0_13 = _c0_12**(-1.0)
     _c0_14 = numpy.sqrt(2)
     _c0_15 = 15*_c0_14
@@ -124,7 +124,7 @@ def _block(mu, omega):
         'gamma0': 0,
         'zeta': 0,
         'zeta0': 0,
-        'nu1': nu1,
+        'nu1': P_start,
         'nu2': nu2,
         'nu3': nu3,
         'nu4': nu4,
@@ -139,7 +139,7 @@ def _block(mu, omega):
         'DU_1': 0,
         'DU_2': 0,
         'Phi': 0,
-        'detT_1': nu1,
+        'detT_1': P_start,
         'detT_2': detT_2,
         'det0_2': detT_2,
         'decay_1': decay_1,

@@ -117,24 +117,24 @@ def _block(mu, omega, phi, tex):
     lambda_ = (1/12)*numpy.pi*R*_c0_23/(phi*numpy.sqrt(tex))  # 2.20
     _c0_24 = mu**(-1.0)
     lambda0 = R0*_c0_24*lambda_*omega/R  # 3.10b
-    _c0_25 = numpy.sqrt(mu)
+    _c0_25 = numpy.sqrt(_c0_0)
     _c0_26 = numpy.sqrt(numpy.pi)
     _c0_27 = _c0_26*_c0_7*chi0
-    _c0_28 = _c0_27/(_c0_0*numpy.sqrt(_c0_0))
-    beta_dzeta0 = -4/3*_c0_25*_c0_28
-    _c0_29 = numpy.sqrt(_c0_0)
-    _c0_30 = M/_c0_25
-    _c0_31 = _c0_27*_c0_30
-    nu1 = (2/3)*_c0_29*_c0_31  # b3
-    _c0_32 = _c0_29**(-1.0)
-    _c0_33 = _c0_31*_c0_32
+    _c0_28 = numpy.sqrt(mu)
+    _c0_29 = M/_c0_28
+    _c0_30 = _c0_27*_c0_29
+    P_start = (2/3)*_c0_25*_c0_30
+    _c0_31 = _c0_27/(_c0_0*numpy.sqrt(_c0_0))
+    beta_dzeta0 = -4/3*_c0_28*_c0_31
+    _c0_32 = _c0_25**(-1.0)
+    _c0_33 = _c0_30*_c0_32
     nu2 = (1/3)*_c0_33  # b4
     _c0_34 = M**2
     _c0_35 = _c0_34*(mu*mu*numpy.sqrt(mu))/M0
     nu3 = -1/3*_c0_27*_c0_32*_c0_35  # b5
-    nu4 = (1/15)*_c0_28*_c0_30*(30*mu**2 + 16*mu + 13)  # b11
+    nu4 = (1/15)*_c0_29*_c0_31*(30*mu**2 + 16*mu + 13)  # b11
     nu5 = (2/15)*_c0_33  # b12
-    nu6 = -9/5*_c0_28*_c0_35  # b13
+    nu6 = -9/5*_c0_31*_c0_35  # b13
     _c0_36 = lambda0 - lambda_
     _c0_37 = 2*lambda_
     _c0_38 = beta_dzeta0 - 2*lambda0
@@ -144,7 +144,7 @@ def _block(mu, omega, phi, tex):
     relax_ratio = relax_C/relax_A
     nu_kappa = (16/15)*_c0_23*_c0_26*chi  # a7
     a_star = ((12/5)*chi*phi + 1)/(lambda_ + nu_kappa)  # a5
-    L11 = lambda0 + nu1
+    L11 = P_start + lambda0
     L22 = 3*lambda0 + nu4
     shift_T = _c0_37
     _c0_39 = M0*(_c0_6*_c0_6*_c0_6)*chi0*phi
@@ -191,7 +191,7 @@ def _block(mu, omega, phi, tex):
         'gamma0': lambda0,
         'zeta': 0,
         'zeta0': 0,
-        'nu1': nu1,
+        'nu1': P_start,
         'nu2': nu2,
         'nu3': nu3,
         'nu4': nu4,

@@ -164,7 +164,20 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
         x = name(r.name)
         label = f" ({r.label})" if r.label else ""
         L.append(f"{ind}/* {r.name.name}: root of its residual{label}; {r.doc}".rstrip("; ") + " */")
-        L.append(f"{ind}double {x} = {pr.doprint(r.start)};")
+        if r.guess is None:
+            L.append(f"{ind}double {x} = {pr.doprint(r.start)};")
+        else:  # one Newton step from the guess, kept where it lands left of the start (Root.guess)
+            L.append(f"{ind}double _x0_{x} = {pr.doprint(r.start)};")
+            L.append(f"{ind}{{")
+            L.append(f"{ind}    const double {x} = {pr.doprint(r.guess)};")
+            for s_ in a.residual:
+                L.append(f"{ind}    const double {name(s_.name)} = {pr.doprint(s_.expr)};")
+            L.append(f"{ind}    const double f = {pr.doprint(a.f)};")
+            L.append(f"{ind}    const double fp = {pr.doprint(a.fp)};")
+            L.append(f"{ind}    const double g = {x} - f/fp;")
+            L.append(f"{ind}    if (fp > 0.0 && g < _x0_{x}) _x0_{x} = g;")
+            L.append(f"{ind}}}")
+            L.append(f"{ind}double {x} = _x0_{x};")
         L.append(f"{ind}{{")
         L.append(f"{ind}    int it;")
         L.append(f"{ind}    for (it = 0; it < SONINE_MAXITER; ++it) {{")

@@ -87,7 +87,7 @@ def restrict(scene: Scene, name: str, doc: str, fixed: dict, roots: dict | None 
                     raise ValueError(f"{name}: {s.name} = {val} does not solve its residual (left {res})")
                 sub[s.name] = val
                 continue
-            steps.append(Root(s.name, s.residual.xreplace(sub), s.start.xreplace(sub), s.doc, s.label, s.latex))
+            steps.append(s.replaced(sub))
             kept_roots.append(s)
             continue
         e = s.expr.xreplace(sub)

@@ -55,6 +55,12 @@ class Root:
     Contract used by the generated solver: on the half-line to the right of the root the
     residual is convex and increasing, and ``start`` is a point there (residual >= 0).
     Newton's method from ``start`` then decreases monotonically to the root.
+
+    ``guess`` (optional): a cheap approximation of the root, on either side of it, where the
+    residual is convex on the whole interval between guess and root.  One Newton step from
+    it then lands at or right of the root wherever the slope there is positive (the tangent
+    of a convex function stays below it); the solver starts from the smaller of that point
+    and ``start``, which saves the first iterations.
     """
 
     name: sp.Symbol
@@ -63,6 +69,13 @@ class Root:
     doc: str = ""
     label: str = ""
     latex: str = ""
+    guess: sp.Expr | None = None
+
+    def replaced(self, sub: dict) -> "Root":
+        """The same root with ``sub`` applied to residual, start and guess."""
+        g = None if self.guess is None else self.guess.xreplace(sub)
+        return Root(self.name, self.residual.xreplace(sub), self.start.xreplace(sub), self.doc, self.label,
+                    self.latex, g)
 
 
 Step = Def | Root
@@ -90,7 +103,8 @@ class Scene:
     def _deps(self, s: Step) -> set[sp.Symbol]:
         if isinstance(s, Def):
             return s.expr.free_symbols
-        return (s.residual.free_symbols | s.start.free_symbols) - {s.name}
+        guess = s.guess.free_symbols if s.guess is not None else set()
+        return (s.residual.free_symbols | s.start.free_symbols | guess) - {s.name}
 
     def check(self) -> None:
         """Every step uses only inputs and earlier steps; names are unique."""
@@ -121,9 +135,7 @@ class Scene:
                     continue
                 steps.append(Def(s.name, e, s.doc, s.label, s.latex))
             else:
-                steps.append(
-                    Root(s.name, s.residual.xreplace(consts), s.start.xreplace(consts), s.doc, s.label, s.latex)
-                )
+                steps.append(s.replaced(consts))
         outputs = {k: sp.sympify(e).xreplace(consts) for k, e in self.outputs.items()}
         needed: set[sp.Symbol] = set().union(*(e.free_symbols for e in outputs.values()))
         kept: list[Step] = []
