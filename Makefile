@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
-.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance figures dsmc dsmc-relaxation clean-venv
+.PHONY: all generated run test check-generated bench accuracy convergence limits tex resonance figures dsmc dsmc-relaxation reliability clean-venv
 
 all: generated
 
@@ -66,6 +66,11 @@ dsmc-relaxation: generated
 # the paper's Figs. 1-4, 9-12, 13-17 and the stability map -> docs/figures/, docs/stability.md
 figures: generated
 	$(PY) derivations/paper_figures.py
+
+# where the methods fail: first/second/N-th Sonine D0* against the converged series and DSMC,
+# cost per point of each method -> docs/sonine_reliability.{md,csv} (about 2-3 minutes)
+reliability: generated
+	$(PY) derivations/sonine_reliability.py
 
 clean-venv:
 	rm -rf $(VENV)
