@@ -34,7 +34,7 @@ test: check-generated
 	$(PY) -m pytest -q
 
 bench: generated
-	$(PY) benchmarks/bench_evaluate.py
+	$(PY) benchmarks/bench_evaluate.py --csv docs/figures/speed_accuracy.csv
 
 accuracy: generated
 	$(PY) benchmarks/accuracy.py

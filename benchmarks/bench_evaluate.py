@@ -107,23 +107,51 @@ def lambdify_baseline(cse=False):
     return evaluate, ops
 
 
+def import_seconds(module: str, repeats: int = 5) -> float:
+    """Median wall time of ``import module`` in a fresh interpreter that has imported numpy
+    already (numpy's own import, ~0.1 s, is not the module's cost)."""
+    import subprocess
+
+    code = f"import numpy, time; t = time.perf_counter(); import {module}; print(time.perf_counter() - t)"
+    times = [float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
+             for _ in range(repeats)]
+    return statistics.median(times)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--points", type=int, default=10**6)
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--mp-points", type=int, default=40)
+    ap.add_argument("--mp-points", type=int, default=40, help="points of the 50-digit comparison and mpmath timing")
+    ap.add_argument("--csv", type=Path, default=None,
+                    help="write cost per point and float64 error of D0* per method (make bench: docs/figures/speed_accuracy.csv)")
     a = ap.parse_args(argv)
+    from sonine_gen import accuracy
     from sonine_gen.generated import segregation_d3, tracer_d3, tracer_dilute_d3, tracer_dry_d3
 
     pts = sample(a.points)
-    t_gen = median_time(lambda: sonine_gen.evaluate(**pts), a.repeats)
-    rows = [("generated numpy", t_gen)]
-    rows.append(("hand-written numpy (paper)", median_time(lambda: handwritten.evaluate(**pts), a.repeats)))
+    mp_pts = sample(a.mp_points, seed=2)
+    t = time.perf_counter()
+    ref = accuracy.reference_arrays(mp_pts)  # 50 digits, with the internals of the error measure
+    t_mp = (time.perf_counter() - t) / a.mp_points
+
+    rows, notes, errs = [], [], {}
+
+    def contender(name, fn, repeats=a.repeats):
+        rows.append((name, median_time(lambda: fn(**pts), repeats)))
+        got = fn(**mp_pts)
+        errs[name] = {k: float(np.max(accuracy.error(k, got[k], ref))) for k in ("D0_1", "D0_2") if k in got}
+        errs[name]["worst"] = max(float(np.max(accuracy.error(k, got[k], ref))) for k in got if k in ref)
+        return got
+
+    contender("generated numpy", sonine_gen.evaluate)
+    t_gen = rows[0][1]
+    contender("hand-written numpy (paper)", handwritten.evaluate)
     g, h = sonine_gen.evaluate(**pts), handwritten.evaluate(**pts)
     diffs = {k: float(np.max(error(k, h[k], g, pts["mu"] * g["pstar"]))) for k in h}
     worst = max(diffs, key=diffs.get)
-    notes = [f"hand-written: {len(h)} of {len(g)} outputs, max difference to generated {diffs[worst]:.1e} ({worst}; "
-             "relative, D^T* D* D_U* zeta* zeta0* against term size, tests/_tolerance.py)"]
+    notes.append(f"hand-written: {len(h)} of {len(g)} outputs, max difference to generated {diffs[worst]:.1e} ({worst}; "
+                 "relative, D^T* D* D_U* zeta* zeta0* against term size, sonine_gen.accuracy)")
     del g, h
     sub = {k: v[:1000] for k, v in pts.items()}
     g = sonine_gen.evaluate(**sub)
@@ -131,7 +159,7 @@ def main(argv=None):
         t0 = time.perf_counter()
         lam_eval, ops = lambdify_baseline(cse)
         t_build = time.perf_counter() - t0
-        rows.append((f"lambdify, inlined, cse={cse}", median_time(lambda: lam_eval(**pts), max(1, a.repeats // 2))))
+        contender(f"lambdify, inlined, cse={cse}", lam_eval, max(1, a.repeats // 2))
         l_ = lam_eval(**sub)
         diff = max(float(np.max(np.abs(g[k] - l_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
         notes.append(f"lambdify(cse={cse}): build {t_build:.1f} s, max rel. difference to generated {diff:.1e}")
@@ -142,31 +170,49 @@ def main(argv=None):
             c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py", expand_powers=expand)
             t_src = time.perf_counter() - t0
             c_eval = compiled.load_source(c_src, native=native, cache=cache)
-            rows.append((name, median_time(lambda: c_eval(**pts), a.repeats)))
+            contender(name, c_eval)
             c_ = c_eval(**sub)
             diff = max(float(np.max(np.abs(g[k] - c_[k]) / np.maximum(np.abs(g[k]), 1e-300))) for k in g)
             notes.append(f"{name}: C source {t_src:.1f} s (scene built above), compile {c_eval.compile_seconds:.1f} s "
-                         f"(not timed), generated/compiled {t_gen / rows[-1][1]:.1f}, "
+                         f"(not timed), generated/compiled {t_gen / rows[-1][1]:.2f}, "
                          f"max rel. difference to generated {diff:.1e}")
-    mp_pts = sample(a.mp_points, seed=2)
-    t = time.perf_counter()
-    for i in range(a.mp_points):
-        reference.reference(**{k: float(v[i]) for k, v in mp_pts.items()})
-    rows.append(("mpmath reference (extrap.)", (time.perf_counter() - t) / a.mp_points * a.points))
+    rows.append(("mpmath reference (extrap.)", t_mp * a.points))
+    errs["mpmath reference (extrap.)"] = {"D0_1": 0.0, "D0_2": 0.0, "worst": 0.0}
     dry_pts = {k: v for k, v in pts.items() if k != "tex"}
     lam_pts = {**dry_pts, "lam": 10 ** np.random.default_rng(3).uniform(-2, 2, a.points)}
     del lam_pts["phi"]
     rows += [("segregation scene (Lambda_1)", median_time(lambda: segregation_d3.evaluate(**pts), a.repeats)),
              ("dry scene (first Sonine)", median_time(lambda: tracer_dry_d3.evaluate(**dry_pts), a.repeats)),
              ("dilute scene", median_time(lambda: tracer_dilute_d3.evaluate(**lam_pts), a.repeats))]
-    print(f"general scene, all {len(g)} outputs, {a.points} points (medians of {a.repeats})")
-    print(f"  {'method':<30} {'seconds':>10} {'ns/point':>10} {'x generated':>12}")
+    imports = {m: import_seconds(m, 3 if a.points < 10**5 else 7)
+               for m in ("sonine_gen.generated.tracer_d3", "sonine_gen")}
+    print(f"general scene, all {len(g)} outputs, {a.points} points (medians of {a.repeats}); "
+          f"float64 error against 50 digits on {a.mp_points} points (sonine_gen.accuracy)")
+    print(f"  {'method':<30} {'seconds':>10} {'ns/point':>10} {'x generated':>12} {'err D0_2':>9} {'worst':>9}")
     for name, tt in rows:
-        print(f"  {name:<30} {tt:10.3f} {tt / a.points * 1e9:10.0f} {tt / t_gen:12.2f}")
+        e = errs.get(name, {})
+        es = f"{e['D0_2']:9.1e} {e['worst']:9.1e}" if "D0_2" in e else ""
+        print(f"  {name:<30} {tt:10.3f} {tt / a.points * 1e9:10.0f} {tt / t_gen:12.2f} {es}")
     print(f"  operations: generated {tracer_d3.OPERATION_COUNT}, segregation {segregation_d3.OPERATION_COUNT}, "
           f"inlined {ops} (sympy.count_ops)")
+    for m, tt in imports.items():
+        print(f"  import {m}: {tt * 1e3:.1f} ms (median, numpy imported before)")
     for n in notes:
         print(f"  {n}")
+    if a.csv:
+        import csv
+
+        a.csv.parent.mkdir(parents=True, exist_ok=True)
+        with open(a.csv, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["method", "cost_s_per_point", "ratio_to_generated", "err_D0_1", "err_D0_2", "err_worst",
+                        "points", "mp_points"])
+            for name, tt in rows:
+                e = errs.get(name)
+                if e is not None:
+                    w.writerow([name, f"{tt / a.points:.4e}", f"{tt / t_gen:.4f}", f"{e.get('D0_1', float('nan')):.3e}",
+                                f"{e['D0_2']:.3e}", f"{e['worst']:.3e}", a.points, a.mp_points])
+        print(f"  wrote {a.csv}")
     return rows
 
 

@@ -422,6 +422,16 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     a_lin = S["one_m_alpha0"] + (1 + alpha0) * M0
     P_x = sp.factor((1 + x) * zeta0_x / (S["one_m_alpha0"] + a_lin * x))
     assert not P_x.has(S["one_m_alpha0"]), "the residual's form assumed for the guess"
+    # P = Kp sqrt(mu + 1 + x): the residual in this form has 4 operations on x instead of 10
+    Kp = sp.factor(sp.powsimp(sp.powdenest(P_x / sp.sqrt(mu + 1 + x), force=True), force=True))
+    assert not Kp.has(x), Kp
+    P_x = Kp * sp.sqrt(mu + 1 + x)
+    residual_x = P_x * (S["one_m_alpha0"] + a_lin * x) + 2 * gamma0_ * (x - u * (u + 2))
+    for pt in ((sp.Rational(7, 3), sp.Rational(1, 3), sp.Rational(3, 4), sp.Rational(1, 5)),
+               (sp.Rational(1, 9), sp.Rational(-2, 7), sp.Rational(1, 2), sp.Rational(3, 2))):  # mu, x, alpha0, chi0
+        at = dict(zip((mu, x, alpha0, S["chi0"]), pt)) | {S["one_m_alpha0"]: 1 - pt[2], S["M"]: 1 / (1 + pt[0]),
+                                                           m.M0sym: pt[0] / (1 + pt[0]), omega: sp.Rational(3, 2)}
+        assert abs(sp.N(((1 + x) * zeta0_x - P_x * (S["one_m_alpha0"] + a_lin * x)).xreplace(at), 30)) < 1e-25
     start_x = define("tau0_m1_start", start_x, latex=r"(\tau_0 - 1)_\mathrm{start}")
     P_s = define("P_start", P_x.subs(x, start_x), latex=r"P_\mathrm{start}")
 
@@ -436,7 +446,7 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
             x,
             # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta): convex in tau0 on tau0 > 0 and
             # increasing at the root (docs/steady_state.md); its unique positive root is physical.
-            (1 + x) * zeta0_x + 2 * gamma0_ * (x - u * (u + 2)),
+            residual_x,
             start_x,
             doc="tau0 - 1, tau0 = T0/T the temperature ratio",
             label="2.29",

@@ -107,10 +107,11 @@ def _block(alpha, phi, tex):
     _c0_14 = numpy.sqrt(3)
     z_theta = (3/2)*_c0_14*eps
     v_theta_guess = (2/3)*_c0_14*(numpy.cos((1/3)*numpy.arccos(numpy.minimum(1, z_theta))) + numpy.cosh((1/3)*numpy.arccosh(numpy.maximum(1, z_theta))) - 1)
+    _h0_0 = -eps
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _h0_0 + _r1_0 + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha, guess=eps/(v_theta_guess*(v_theta_guess + 1)) + 0.0 * alpha)
     theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = lambda_/numpy.sqrt(theta)

@@ -62,7 +62,7 @@ from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dilute_d3'
 OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
-OPERATION_COUNT = 708  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 674  # SymPy count_ops of the emitted steps
 
 #: name -> (lo, hi, lo_open, hi_open, interval text)
 _PARAMS = {
@@ -96,10 +96,11 @@ def _block(mu, omega, alpha, alpha0, lam):
     _c0_1 = numpy.sqrt(3)
     z_theta = (3/2)*_c0_1*eps
     v_theta_guess = (2/3)*_c0_1*(numpy.cos((1/3)*numpy.arccos(numpy.minimum(1, z_theta))) + numpy.cosh((1/3)*numpy.arccosh(numpy.maximum(1, z_theta))) - 1)
+    _h0_0 = -eps
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
-        return _r1_0 - eps + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
+        return _h0_0 + _r1_0 + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
     u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu, guess=eps/(v_theta_guess*(v_theta_guess + 1)) + 0.0 * mu)
     theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = 1/numpy.sqrt(theta)
@@ -108,38 +109,32 @@ def _block(mu, omega, alpha, alpha0, lam):
     _c1_2 = -_c1_1
     one_m_alpha0 = _c1_2
     _c1_3 = u_theta + 2
-    tau0_m1_start = numpy.maximum(_c1_3*u_theta, _c1_1/(M*_c1_2 + 2*M0))
-    _c1_4 = tau0_m1_start + 1
-    _c1_5 = _c1_4**(-1.0)
+    _c1_4 = _c1_3*u_theta
+    tau0_m1_start = numpy.maximum(_c1_4, _c1_1/(M*_c1_2 + 2*M0))
+    _c1_5 = mu + 1
     _c1_6 = alpha0 + 1
-    _c1_7 = (1/3)*numpy.sqrt(numpy.pi)*M*_c1_6*(omega + 1)**2/numpy.sqrt(mu)
-    P_start = _c1_7*numpy.sqrt(_c1_5*(_c1_4 + mu))/numpy.sqrt(_c1_5)
-    _c1_8 = -2*_c1_0*_c1_3*lambda0*u_theta
-    _c1_9 = 2*_c1_0*lambda0
-    _c1_10 = M0*_c1_6 + one_m_alpha0
-    tau0_m1_guess1 = (-P_start*one_m_alpha0 - _c1_8)/(P_start*_c1_10 + _c1_9)
-    _c1_11 = tau0_m1_guess1 + 1
-    _c1_12 = _c1_11**(-1.0)
-    _c1_13 = _c1_7*numpy.sqrt(_c1_12*(_c1_11 + mu))/numpy.sqrt(_c1_12)
-    tau0_m1_guess = (-_c1_13*one_m_alpha0 - _c1_8)/(_c1_10*_c1_13 + _c1_9)
+    _c1_7 = numpy.sqrt(numpy.pi)*M*_c1_6*(omega + 1)**2/numpy.sqrt(mu)
+    _c1_8 = (1/3)*_c1_7
+    P_start = _c1_8*numpy.sqrt(_c1_5 + tau0_m1_start)
+    _c1_9 = -2*_c1_0*_c1_3*lambda0*u_theta
+    _c1_10 = 2*_c1_0*lambda0
+    _c1_11 = M0*_c1_6 + one_m_alpha0
+    tau0_m1_guess1 = (-P_start*one_m_alpha0 - _c1_9)/(P_start*_c1_11 + _c1_10)
+    _c1_12 = numpy.sqrt(_c1_5 + tau0_m1_guess1)
+    _c1_13 = _c1_11*_c1_8
+    tau0_m1_guess = (-_c1_12*_c1_8*one_m_alpha0 - _c1_9)/(_c1_10 + _c1_12*_c1_13)
+    _h1_0 = -_c1_4
+    _h1_1 = _c1_10
+    _h1_2 = _c1_5
+    _h1_3 = _c1_11
+    _h1_4 = _c1_8
+    _h1_5 = _c1_13
+    _h1_6 = (1/6)*_c1_7
     # tau0_m1: root of its residual (2.29); tau0 - 1, tau0 = T0/T the temperature ratio
     def _residual_tau0_m1(tau0_m1):
-        _r2_0 = 1/numpy.sqrt(theta)
-        _r2_1 = alpha0 + 1
-        _r2_2 = numpy.sqrt(numpy.pi)
-        _r2_3 = tau0_m1 + 1
-        _r2_4 = _r2_3**(-1.0)
-        _r2_5 = 1/numpy.sqrt(_r2_4)
-        _r2_6 = ((1/2)*omega + 1/2)**2
-        _r2_7 = M0*_r2_1
-        _r2_8 = _r2_4*_r2_7
-        _r2_9 = M*_r2_1*_r2_2*_r2_5*_r2_6*(-_r2_8*tau0_m1 - one_m_alpha0)
-        _r2_10 = numpy.sqrt(mu)
-        _r2_11 = numpy.sqrt(_r2_4*mu + 1)
-        _r2_12 = _r2_11/_r2_10
-        _r2_13 = _r2_12*_r2_9
-        _r2_14 = (4/3)*_r2_3
-        return 2*_r2_0*lambda0*(tau0_m1 - u_theta*(u_theta + 2)) - _r2_13*_r2_14, -M*_r2_1*_r2_12*_r2_14*_r2_2*_r2_5*_r2_6*(-_r2_8 + _r2_7*tau0_m1/_r2_3**2) + 2*_r2_0*lambda0 + (2/3)*_r2_10*_r2_4*_r2_9/_r2_11 - 2*_r2_13
+        _r2_0 = numpy.sqrt(_h1_2 + tau0_m1)
+        _r2_1 = _h1_3*tau0_m1 + one_m_alpha0
+        return _h1_1*(_h1_0 + tau0_m1) + _h1_4*_r2_0*_r2_1, _h1_1 + _h1_5*_r2_0 + _h1_6*_r2_1/_r2_0
     tau0_m1 = _monotone_newton(_residual_tau0_m1, tau0_m1_start + 0.0 * mu, guess=tau0_m1_guess + 0.0 * mu)
     tau0 = tau0_m1 + 1  # 2.29
     _c2_0 = numpy.sqrt(theta)

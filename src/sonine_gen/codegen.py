@@ -137,13 +137,37 @@ def evaluation_plan(scene: Scene) -> list[Assignment | Solve]:
         if isinstance(s, Def):
             block.append(s)
             continue
-        flush()
         x = s.name
         fp = sp.diff(s.residual, x)
-        repl, (fr, fpr) = sp.cse([s.residual, fp], symbols=sp.numbered_symbols(f"_r{nblock}_"), order="canonical")
+        # what does not depend on the root is computed once, before the iteration (with the
+        # preceding block, so it shares its subexpressions), not in every residual evaluation
+        hoisted: dict = {}
+        f_h, fp_h = (_hoist(e, x, hoisted, f"_h{nblock}_") for e in (s.residual, fp))
+        block.extend(Def(sym, e) for e, sym in hoisted.items())
+        flush()
+        repl, (fr, fpr) = sp.cse([f_h, fp_h], symbols=sp.numbered_symbols(f"_r{nblock}_"), order="canonical")
         plan.append(Solve(s, [Assignment(a, b) for a, b in repl], fr, fpr))
     flush()
     return plan
+
+
+def _hoist(e: sp.Expr, x: sp.Symbol, table: dict, prefix: str) -> sp.Expr:
+    """``e`` with its maximal subexpressions free of ``x`` replaced by symbols ``prefix<i>``
+    (``table``: subexpression -> symbol, in order of discovery); the x-free factors of a
+    product and terms of a sum are grouped into one."""
+    if e.is_Atom:
+        return e
+    if not e.has(x):
+        if e not in table:
+            table[e] = sp.Symbol(f"{prefix}{len(table)}")
+        return table[e]
+    if e.is_Add or e.is_Mul:
+        free = [a for a in e.args if not a.has(x)]
+        dep = [_hoist(a, x, table, prefix) for a in e.args if a.has(x)]
+        if len(free) > 1 or (free and not free[0].is_Atom):
+            free = [_hoist(e.func(*free), x, table, prefix)]
+        return e.func(*free, *dep)
+    return e.func(*[_hoist(a, x, table, prefix) for a in e.args])
 
 
 def _count_ops(scene: Scene) -> int:
