@@ -23,9 +23,11 @@ import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 import model  # noqa: E402
-from sonine_gen import codegen, sheet  # noqa: E402
+from sonine_gen import ccodegen, codegen, sheet  # noqa: E402
 
-PRODUCER = "derivations/build.py (sonine_gen.codegen, sonine_gen.sheet)"
+PRODUCER = "derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet)"
+#: scenes that also get a C source for the optional compiled backend (docs/performance.md)
+C_SCENES = ("tracer_d3", "segregation_d3", "tracer_dilute_d3")
 INIT = '''"""Generated evaluators (see derivations/build.py). Import only numpy."""
 '''
 
@@ -51,6 +53,8 @@ def main(argv: list[str] | None = None) -> int:
     for name, make_scene, title in tqdm(model.SCENES, desc="scenes", unit="scene"):
         scene = make_scene()
         changed.append(write(out / f"{name}.py", codegen.numpy_module(scene, PRODUCER)))
+        if name in C_SCENES:  # the optional compiled backend (sonine_gen.compiled), same plan
+            changed.append(write(out / f"{name}.c", ccodegen.c_source(scene, PRODUCER)))
         head = codegen.HEADER.format(producer=PRODUCER, scene=name, sympy_version=sympy.__version__)
         tex = sheet.tex_comment(head) + sh.section(scene, title)
         changed.append(write(out / f"{name}.tex", tex))

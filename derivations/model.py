@@ -235,9 +235,9 @@ class _Steps:
         self.closure, self.dim = closure, dim
         self.M0sym = pos("M0")
 
-    def define(self, name, expr, label="", doc="", latex="", kind=real):
+    def define(self, name, expr, label="", doc="", latex="", kind=real, aid=False):
         sym = kind(name)
-        self.steps.append(Def(sym, sp.sympify(expr), doc=doc, label=label, latex=latex))
+        self.steps.append(Def(sym, sp.sympify(expr), doc=doc, label=label, latex=latex, aid=aid))
         self.S[name] = sym
         return sym
 
@@ -388,10 +388,10 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     # guess: the closed form of v^3 - v = eps (v = 1 + u = theta^(-1/2)), trigonometric below
     # the discriminant's zero eps = 2/(3 sqrt 3), hyperbolic above (the printed Cardano form
     # 2.20.1 loses 1e-16/eps^2, docs/accuracy.md), and u = eps/(v (v + 1)) without cancellation
-    z = define("z_theta", 3 * sp.sqrt(3) / 2 * eps, latex="z_\\theta")
+    z = define("z_theta", 3 * sp.sqrt(3) / 2 * eps, latex="z_\\theta", aid=True)
     # (both branches equal 1 at z = 1, so their sum minus 1 is each one on its side: no branch)
     v_closed = 2 / sp.sqrt(3) * (sp.cos(sp.acos(sp.Min(z, 1)) / 3) + sp.cosh(sp.acosh(sp.Max(z, 1)) / 3) - 1)
-    v_theta = define("v_theta_guess", v_closed, latex=r"v_\theta")
+    v_theta = define("v_theta_guess", v_closed, latex=r"v_\theta", aid=True)
     steps.append(
         Root(
             u,
@@ -432,15 +432,15 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
         at = dict(zip((mu, x, alpha0, S["chi0"]), pt)) | {S["one_m_alpha0"]: 1 - pt[2], S["M"]: 1 / (1 + pt[0]),
                                                            m.M0sym: pt[0] / (1 + pt[0]), omega: sp.Rational(3, 2)}
         assert abs(sp.N(((1 + x) * zeta0_x - P_x * (S["one_m_alpha0"] + a_lin * x)).xreplace(at), 30)) < 1e-25
-    start_x = define("tau0_m1_start", start_x, latex=r"(\tau_0 - 1)_\mathrm{start}")
-    P_s = define("P_start", P_x.subs(x, start_x), latex=r"P_\mathrm{start}")
+    start_x = define("tau0_m1_start", start_x, latex=r"(\tau_0 - 1)_\mathrm{start}", aid=True)
+    P_s = define("P_start", P_x.subs(x, start_x), latex=r"P_\mathrm{start}", aid=True)
 
     def linear_root(P):  # root of the residual with P frozen
         return (2 * gamma0_ * u * (u + 2) - P * S["one_m_alpha0"]) / (P * a_lin + 2 * gamma0_)
 
     # P taken at the first such root: its error is then of second order in the variation of P
-    guess1 = define("tau0_m1_guess1", linear_root(P_s), latex=r"(\tau_0 - 1)_1")
-    guess_x = define("tau0_m1_guess", linear_root(P_x.subs(x, guess1)), latex=r"(\tau_0 - 1)_2")
+    guess1 = define("tau0_m1_guess1", linear_root(P_s), latex=r"(\tau_0 - 1)_1", aid=True)
+    guess_x = define("tau0_m1_guess", linear_root(P_x.subs(x, guess1)), latex=r"(\tau_0 - 1)_2", aid=True)
     steps.append(
         Root(
             x,

@@ -1,6 +1,6 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.sheet) from the scene "limits_elastic_d3" with SymPy 1.14.0.
+# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "limits_elastic_d3" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 

@@ -58,7 +58,7 @@ def test_regeneration_is_deterministic_and_matches_committed(tmp_path):
         assert res.returncode == 0, res.stderr
         outs.append(out)
     names = sorted(p.name for p in outs[0].iterdir())
-    assert names == sorted(p.name for p in GEN.iterdir() if p.suffix in (".py", ".tex"))
+    assert names == sorted(p.name for p in GEN.iterdir() if p.suffix in (".py", ".tex", ".c"))
     match, mismatch, errors = filecmp.cmpfiles(outs[0], outs[1], names, shallow=False)
     assert not mismatch and not errors
     match, mismatch, errors = filecmp.cmpfiles(outs[0], GEN, names, shallow=False)

@@ -34,7 +34,7 @@ def point(request):
 
 
 def _model_values(mu, omega, tau0, alpha0, extra=None):
-    values = {"mu": mu, "omega": omega, "tau0": tau0, "alpha0": alpha0, "chi0": 1.0}
+    values = {"mu": mu, "omega": omega, "tau0": tau0, "tau0_m1": tau0 - 1, "alpha0": alpha0, "chi0": 1.0}
     values |= extra or {}
     keys = ["nu1", "nu2", "nu3", "nu4", "nu5", "nu6", "zeta0"]
     return numeric_chain(general(), values, keys)

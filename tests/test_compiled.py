@@ -199,3 +199,17 @@ def test_newton_failure_and_compile_errors(cache, monkeypatch):
     monkeypatch.delenv("CC", raising=False)
     with pytest.raises(RuntimeError, match="no C compiler"):
         compiled.load_source(broken, cache=cache / "fresh")
+
+
+def test_committed_sources_are_the_generators_output(general_source, cache, points):
+    """`make` writes generated/<scene>.c for the compiled backend: the committed general-scene
+    source is what ccodegen prints now (up to the producer named in the header; CI also diffs
+    a regeneration), and compiled.load compiles it without SymPy."""
+    def body(src):
+        return [line for line in src.splitlines() if "Produced by" not in line]
+
+    committed = compiled.generated_source("tracer_d3")
+    assert committed is not None and body(committed) == body(general_source)
+    assert compiled.generated_source("tracer_dry_d3") is None  # numpy only
+    ev = compiled.load("tracer_d3", cache=cache)
+    _check_against_numpy(ev(**points), tracer_d3.evaluate(**points), points)

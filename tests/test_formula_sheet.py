@@ -75,6 +75,9 @@ def test_sheet_equations_are_the_scene_steps(stem):
     aux = _aux_definitions(sh, eqs)
     by_macro = {eq.lhs: eq for eq in eqs}
     for step in scene.steps:
+        if getattr(step, "aid", False):  # a root's start or guess: not on the sheet
+            assert sheet.macro(step.name.name) not in by_macro
+            continue
         eq = by_macro[sheet.macro(step.name.name)]
         want = step.expr if hasattr(step, "expr") else step.residual
         got = eq.expr.xreplace(aux)

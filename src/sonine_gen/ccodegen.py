@@ -13,7 +13,8 @@ constants are the float64 that numpy uses (no ``M_PI``: not C99).  What remains 
 is the last bit of the remaining ``pow`` calls (numpy's SIMD power against libm's) and of
 sqrt-free libm functions; see tests/test_compiled.py.
 
-Compiled and loaded by :mod:`sonine_gen.compiled`; not written into ``generated/``.
+Compiled and loaded by :mod:`sonine_gen.compiled`; `make` writes the sources of the scenes in
+derivations/build.py C_SCENES into ``generated/`` (committed, like the numpy modules).
 """
 
 from __future__ import annotations

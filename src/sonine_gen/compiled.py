@@ -170,8 +170,22 @@ def scene_source(scene_name: str, *, expand_powers: bool = True) -> str:
     return ccodegen.c_source(scenes[scene_name](), PRODUCER, expand_powers=expand_powers)
 
 
+def generated_source(scene_name: str) -> str | None:
+    """The committed C source ``generated/<scene>.c`` (written by `make` next to the numpy
+    module, from the same plan), or None if the scene has none."""
+    from importlib import resources
+
+    f = resources.files("sonine_gen.generated") / f"{scene_name}.c"
+    return f.read_text() if f.is_file() else None
+
+
 def load(scene_name: str, *, native: bool = False, expand_powers: bool = True,
          cache: str | Path | None = None) -> CompiledEvaluator:
-    """Compiled ``evaluate`` of the scene ``scene_name`` (e.g. "tracer_d3", "segregation_d3");
-    ``expand_powers``: small powers as products, not ``pow`` (:func:`ccodegen.c_source`)."""
-    return load_source(scene_source(scene_name, expand_powers=expand_powers), native=native, cache=cache)
+    """Compiled ``evaluate`` of the scene ``scene_name`` (e.g. "tracer_d3", "segregation_d3"):
+    the committed ``generated/<scene>.c`` (no SymPy needed), compiled on first use and cached;
+    with ``expand_powers=False`` (``pow`` for every power) the source is printed anew from
+    ``derivations/model.py`` (:func:`ccodegen.c_source`)."""
+    src = generated_source(scene_name) if expand_powers else None
+    if src is None:
+        src = scene_source(scene_name, expand_powers=expand_powers)
+    return load_source(src, native=native, cache=cache)

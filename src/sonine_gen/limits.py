@@ -11,6 +11,8 @@ smaller scene (fewer inputs, fewer roots), printed by the same code generator.
 
 from __future__ import annotations
 
+import dataclasses
+
 import sympy as sp
 
 from .scene import Def, Root, Scene
@@ -104,7 +106,7 @@ def restrict(scene: Scene, name: str, doc: str, fixed: dict, roots: dict | None 
             sub[s.name] = twin
             continue
         twins.add(s.name, e)
-        steps.append(Def(s.name, e, s.doc, s.label, s.latex))
+        steps.append(dataclasses.replace(s, expr=e))
     inputs = [p for p in scene.inputs if p.symbol not in fixed]
     outputs = {k: sp.sympify(v).xreplace(sub) for k, v in scene.outputs.items()}
     undefined = sorted(k for k, v in outputs.items() if sp.sympify(v).has(sp.zoo, sp.nan, sp.oo, -sp.oo))

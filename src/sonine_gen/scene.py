@@ -14,7 +14,7 @@ into their users, so a scene carries no more of the model than it uses.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
@@ -46,6 +46,9 @@ class Def:
     doc: str = ""
     label: str = ""
     latex: str = ""
+    #: a solver aid (the start or guess of a root), not part of the model: evaluated like any
+    #: definition, left out of the formula sheet
+    aid: bool = False
 
 
 @dataclass(frozen=True)
@@ -133,7 +136,7 @@ class Scene:
                 if e.is_number or isinstance(e, sp.Symbol):  # constants and plain aliases
                     consts[s.name] = e
                     continue
-                steps.append(Def(s.name, e, s.doc, s.label, s.latex))
+                steps.append(replace(s, expr=e))
             else:
                 steps.append(s.replaced(consts))
         outputs = {k: sp.sympify(e).xreplace(consts) for k, e in self.outputs.items()}

@@ -150,6 +150,8 @@ class Sheet:
             names[s.name] = self.name(s.name, s.latex or LATEX_NAMES.get(s.name.name, sp.latex(s.name)))
         eqs: list[Equation] = []
         for s in scene.steps:
+            if isinstance(s, Def) and s.aid:  # a root's start or guess: the solver's, not the model's
+                continue
             expr = s.expr if isinstance(s, Def) else s.residual
             body = self._fit(expr, names, eqs, WIDTH - 10)
             eqs.append(Equation(names[s.name], body, s.label, root=not isinstance(s, Def)))
