@@ -7,12 +7,15 @@ theta, from 2.18 written as v^3 - v = eps (v = theta^(-1/2), eps = zeta*/(2 lamb
 * ``stable closed form``: v from the trigonometric (eps < 2/(3 sqrt 3)) or real Cardano form,
   then u = v - 1 = eps / (v (v + 1)) (the cubic factored: no difference of nearly equal
   numbers), theta = (1 + u)^-2;
-* ``Newton (generated)``: the monotone Newton iteration on u^3 + 3u^2 + 2u = eps of the
-  generated module (docs/steady_state.md);
+* ``Newton from the safe start``: the monotone Newton iteration on u^3 + 3u^2 + 2u = eps
+  (docs/steady_state.md);
+* ``closed form + Newton (generated)``: the stable closed form as ``Root.guess``, one Newton
+  step from it, then the monotone iteration (which stops at once): the generated module;
 * ``mpmath findroot``: 50 digits (the reference, per point).
 
 tau0 (no closed form): Newton on tau0 itself (the generated code before issue 7), Newton on
-x = tau0 - 1 with the rewritten bracket (the generated code now), mpmath findroot.  The error
+x = tau0 - 1 with the rewritten bracket from the safe start, the same from the guess with the
+factor sqrt(1 + tau0/mu) frozen twice (the generated code now), mpmath findroot.  The error
 is that of 1 - theta and of tau0 - 1 (the small quantities), relative, against 50 digits,
 on points with 1 - alpha log-uniform in [1e-12, 0.7].
 """
@@ -52,11 +55,14 @@ def u_stable(eps):
     return eps / (v * (v + 1))
 
 
-def u_newton(eps):
+def u_newton(eps, guess=False):
+    """Monotone Newton from the safe start; with ``guess``, from the closed form polished by
+    one Newton step (Root.guess: what the generated module does)."""
     def f(u):
         return u**3 + 3 * u**2 + 2 * u - eps, 3 * u**2 + 6 * u + 2
 
-    return _monotone_newton(f, np.minimum(eps / 2, np.cbrt(eps)))
+    g = u_stable(eps) if guess else None
+    return _monotone_newton(f, np.minimum(eps / 2, np.cbrt(eps)), guess=g)
 
 
 def sample(n, seed=5):
@@ -103,10 +109,13 @@ def tau0_newton_tau(p, u, K, M, M0, g0):
     return _monotone_newton(f, np.maximum(1 / th, c * mu / (1 - c))) - 1
 
 
-def tau0_newton_x(p, u, K, M, M0, g0):
-    """Newton on x = tau0 - 1 with 2 - M(1+beta)(1+alpha0) = (1-alpha0) + (1+alpha0) M0 x/tau0."""
+def tau0_newton_x(p, u, K, M, M0, g0, guess=False):
+    """Newton on x = tau0 - 1 with 2 - M(1+beta)(1+alpha0) = (1-alpha0) + (1+alpha0) M0 x/tau0;
+    with ``guess``, from the root of the residual with sqrt(1 + tau0/mu) frozen twice, polished
+    by one Newton step (what the generated module does)."""
     mu, a0 = p["mu"], p["alpha0"]
     om0 = 1 - a0
+    a_lin = om0 + (1 + a0) * M0
 
     def f(x):
         t = 1 + x
@@ -119,7 +128,15 @@ def tau0_newton_x(p, u, K, M, M0, g0):
         return t * z0 + 2 * g0 * (x - u * (u + 2)), z0 + t * dz0 + 2 * g0
 
     c = M * (1 + a0) / 2
-    return _monotone_newton(f, np.maximum(u * (u + 2), -om0 / (2 * (1 - c))))
+    start = np.maximum(u * (u + 2), -om0 / (2 * (1 - c)))
+    g = None
+    if guess:
+        def linear_root(x):  # residual = P(x) ((1 - alpha0) + a x) + 2 gamma0* (x - u(u+2)), P frozen at x
+            P = K / 2 * np.sqrt((1 + x + mu) / mu)
+            return (2 * g0 * u * (u + 2) - P * om0) / (P * a_lin + 2 * g0)
+
+        g = linear_root(linear_root(start))
+    return _monotone_newton(f, start, guess=g)
 
 
 def median_time(fn, repeats=5):
@@ -162,19 +179,22 @@ def main(argv=None) -> list[tuple]:
 
     rows = []
     u_n = u_newton(eps)
+    u_g = u_newton(eps, guess=True)
     for name, fn in (("Cardano (printed 2.20.1)", lambda: 1 - theta_cardano_printed(eps)),
                      ("stable closed form", lambda: 1 - (1 + u_stable(eps)) ** -2.0),
-                     ("Newton (generated)", lambda: 1 - (1 + u_newton(eps)) ** -2.0)):
+                     ("Newton from the safe start", lambda: 1 - (1 + u_newton(eps)) ** -2.0),
+                     ("closed form + Newton (generated)", lambda: 1 - (1 + u_newton(eps, True)) ** -2.0)):
         t = median_time(fn) / a.points
         got = fn()
         if name != "Cardano (printed 2.20.1)":  # 1 - theta from u without cancellation
-            uu = u_stable(eps) if name.startswith("stable") else u_n
+            uu = {"stable closed form": u_stable(eps), "Newton from the safe start": u_n}.get(name, u_g)
             got = uu * (uu + 2) / (1 + uu) ** 2
         rows.append(("theta", name, t, err(got, one_m_theta), err_full(got, one_m_theta, 1 - one_m_theta)))
     rows.append(("theta", "mpmath findroot (50 digits)", t_mp, 0.0, 0.0))
     K, M, M0, g0 = _tau0_pieces(p, (1 + u_n) ** -2.0, lam)
     for name, fn in (("Newton on tau0 (printed 2.27)", lambda: tau0_newton_tau(p, u_n, K, M, M0, g0)),
-                     ("Newton on tau0 - 1 (generated)", lambda: tau0_newton_x(p, u_n, K, M, M0, g0))):
+                     ("Newton on tau0 - 1, safe start", lambda: tau0_newton_x(p, u_n, K, M, M0, g0)),
+                     ("tau0 - 1 from the guess (generated)", lambda: tau0_newton_x(p, u_n, K, M, M0, g0, True))):
         rows.append(("tau0", name, median_time(fn) / a.points, err(fn(), x_ref), err_full(fn(), x_ref, 1 + x_ref)))
     rows.append(("tau0", "mpmath findroot (50 digits)", t_mp, 0.0, 0.0))
     print(f"root methods: cost per point ({a.points} points, medians of 5) and max relative error of "

@@ -15,6 +15,7 @@ import numpy as np
 from tqdm import tqdm
 
 import sonine_gen
+import speed_accuracy  # noqa: E402  (derivations/, the speed-accuracy chart of docs/performance.md)
 from sonine_gen.figures import draw_marginal, pyplot, save
 from sonine_gen.segregate import marginal_curve
 
@@ -247,7 +248,7 @@ def main() -> int:
     plt = pyplot()
     OUT.mkdir(parents=True, exist_ok=True)
     np.seterr(divide="ignore", invalid="ignore")  # bisection may land on a pole (inf there)
-    for step in tqdm([figs_1_4, figs_9_12, figs_13_17, stability], desc="figures", unit="group"):
+    for step in tqdm([figs_1_4, figs_9_12, figs_13_17, stability, speed_accuracy.chart], desc="figures", unit="group"):
         res = step(plt)
         if isinstance(res, dict):
             for k, v in res.items():
