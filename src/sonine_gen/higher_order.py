@@ -17,8 +17,10 @@ Quadrature (float64): the direction of g is fixed along z and, by the symmetry a
 axis, the azimuth of sigma-hat is fixed too (factor 2 pi); G by Gauss-Hermite (nodes of
 negligible weight dropped), |g| by Gauss-Legendre on [0, L], cos(sigma, g) by Gauss-Legendre
 on [0, 1].  The rules are exact up to degree about 2 n_herm - 1 in G, which bounds the
-usable order: the integrand has degree 4N in V, so n_herm >= 2N + 2.  The error bar is
-measured by refining the rules (``tracer_matrix(..., refine=True)``).
+usable order: the integrand has degree 4N in V, so n_herm >= 2N + 2.  The quadrature error is
+measured by changing the rules (``collision_matrix(..., n_herm=..., n_rad=...)`` with other
+node counts; docs/sonine_reliability.md: <= 1.3e-14 relative at 66 points) and checked
+against the exact rational engine, ``d0_orders_mp``.
 """
 
 from __future__ import annotations
