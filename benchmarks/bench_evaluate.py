@@ -36,14 +36,12 @@ import sympy as sp
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "derivations"))
-sys.path.insert(0, str(ROOT / "tests"))
 
 import handwritten  # noqa: E402
 import model  # noqa: E402
-from _tolerance import error  # noqa: E402
+from sonine_gen.accuracy import error  # noqa: E402
 import sonine_gen  # noqa: E402
 from sonine_gen import ccodegen, compiled, reference  # noqa: E402
-from sonine_gen.scene import Def  # noqa: E402
 
 
 def sample(n, seed=1):

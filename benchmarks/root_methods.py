@@ -30,6 +30,7 @@ import mpmath as mp
 import numpy as np
 
 from sonine_gen import reference
+from sonine_gen.generated import tracer_d3
 from sonine_gen.generated._runtime import _monotone_newton
 
 SQ3 = np.sqrt(3.0)
@@ -72,25 +73,14 @@ def sample(n, seed=5):
             "phi": rng.uniform(0.01, 0.45, n), "tex": 10 ** rng.uniform(-3, 2, n)}
 
 
-def _eps(p):
-    zeta = 2 * np.sqrt(2 * np.pi) / 3 * (1 - p["phi"] / 2) / (1 - p["phi"]) ** 3 * (1 - p["alpha"]) * (1 + p["alpha"])
-    R = 10 * p["phi"] / (1 - p["phi"]) + (1 - p["phi"]) ** 3 * (1 + 1.5 * np.sqrt(p["phi"]))
-    lam = np.sqrt(2) * np.pi * R / (12 * p["phi"] * np.sqrt(p["tex"]))
-    return zeta / (2 * lam), lam
-
-
-def _tau0_pieces(p, theta, lam):
-    """What the tau0 residual needs (closures 5.2, 2.21, 3.10b)."""
-    phi, om, mu = p["phi"], p["omega"], p["mu"]
-    chi0 = 1 / (1 - phi) + 3 * om / (1 + om) * phi / (1 - phi) ** 2 + 2 * om**2 / (1 + om) ** 2 * phi**2 / (1 - phi) ** 3
-    R = 10 * phi / (1 - phi) + (1 - phi) ** 3 * (1 + 1.5 * np.sqrt(phi))
-    a = 1 - 2.660 * phi + 9.096 * phi**2 - 11.338 * phi**3
-    R0 = R + (R - 1) * (om - 1) * (1 + (1 - a) * om)
-    lam0 = om / mu * R0 / R * lam
-    M, M0 = 1 / (1 + mu), mu / (1 + mu)
-    K = 8 * np.sqrt(np.pi) / 3 * chi0  # 4 pi/(3 Gamma(3/2)), 2.27
-    K = K * M * ((1 + om) / 2) ** 2 * (1 + p["alpha0"])
-    return K, M, M0, lam0 / np.sqrt(theta)
+def _pieces(p):
+    """eps = zeta*/(2 lambda) of 2.18 and what the tau0 residual needs (2.27: K, M, M0;
+    gamma0*), from the generated module's closures and chi0 of 5.2."""
+    g = tracer_d3.evaluate(**p)
+    eps = g["zeta"] / (2 * g["gamma"] * np.sqrt(g["theta"]))  # lambda = gamma* theta^(1/2)
+    M, M0 = 1 / (1 + p["mu"]), p["mu"] / (1 + p["mu"])
+    K = 8 * np.sqrt(np.pi) / 3 * reference.chi0(p["phi"], p["omega"]) * M * ((1 + p["omega"]) / 2) ** 2 * (1 + p["alpha0"])
+    return eps, K, M, M0, g["gamma0"]
 
 
 def tau0_newton_tau(p, u, K, M, M0, g0):
@@ -155,7 +145,7 @@ def main(argv=None) -> list[tuple]:
     ap.add_argument("--ref-points", type=int, default=300, help="points compared with mpmath")
     a = ap.parse_args(argv)
     p = sample(a.points)
-    eps, lam = _eps(p)
+    eps, K, M, M0, g0 = _pieces(p)
     u_ref_pts = {k: v[: a.ref_points] for k, v in p.items()}
     # 50-digit references of 1 - theta and tau0 - 1 (reference._State: findroot at 50 digits)
     t_mp = time.perf_counter()
@@ -191,7 +181,6 @@ def main(argv=None) -> list[tuple]:
             got = uu * (uu + 2) / (1 + uu) ** 2
         rows.append(("theta", name, t, err(got, one_m_theta), err_full(got, one_m_theta, 1 - one_m_theta)))
     rows.append(("theta", "mpmath findroot (50 digits)", t_mp, 0.0, 0.0))
-    K, M, M0, g0 = _tau0_pieces(p, (1 + u_n) ** -2.0, lam)
     for name, fn in (("Newton on tau0 (printed 2.27)", lambda: tau0_newton_tau(p, u_n, K, M, M0, g0)),
                      ("Newton on tau0 - 1, safe start", lambda: tau0_newton_x(p, u_n, K, M, M0, g0)),
                      ("tau0 - 1 from the guess (generated)", lambda: tau0_newton_x(p, u_n, K, M, M0, g0, True))):

@@ -331,8 +331,8 @@ def _tracer_steps(m: _Steps, t0, zeta0_of_beta, beta_, x=None):
         def form(e):
             return e
     else:
-        s0 = m.define("s0", -_elastic_bracket(m.S["M"] * (1 + beta) * (1 + alpha0) - 2, m, beta, x, t0),
-                      latex="s_0", doc="2 - M (1 + beta)(1 + alpha0), the bracket of 2.27")
+        s0 = m.define("s0", m.S["one_m_alpha0"] + (1 + alpha0) * m.M0sym * x / t0,
+                      latex="s_0", doc="2 - M (1 + beta)(1 + alpha0), the bracket of 2.27 (_elastic_bracket)")
 
         def form(e):
             return _in_s0(e, m, beta, s0)
@@ -413,7 +413,6 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     x = real("tau0_m1")
     define("one_m_alpha0", 1 - alpha0, latex=r"1-\alpha_0")
     gamma0_ = lam0 / sp.sqrt(th)
-    c = M * (1 + alpha0) / 2
     zeta0_x = _elastic_bracket(zeta0_of_beta, m, beta_, x, 1 + x).subs(beta_, mu / (1 + x))
     # max(1/theta, c mu/(1 - c)) - 1, with c (1 + mu) = (1 + alpha0)/2 and 1 - c = M0 + M (1 - alpha0)/2
     start_x = sp.Max(u * (u + 2), -(1 - alpha0) / (2 * (M0 + M * (1 - alpha0) / 2)))

@@ -19,9 +19,9 @@ forms at N = 1, 2 (independent derivations) at every point.
 
 N-th order values: the collision matrix of ``higher_order.collision_matrix`` with a lean
 product rule (n_herm = 2N, exact in G for the degree 4N - 2 integrand; n_cos = N + 2, exact
-in cos; n_rad = 48, the only inexact rule) and the Fokker-Planck matrices scaled from the
-unit ones (D ~ 1/a0, F ~ 1/m0, so the SymPy moments are done once per N instead of once per
-point).  The same values as ``higher_order.d0_orders`` with its default rule (checked at the
+in cos; n_rad = 48, the only inexact rule), assembled by ``higher_order.tracer_matrix``
+(whose Fokker-Planck moments scale as D ~ 1/a0, F ~ 1/m0 from exact unit ones cached per N).
+The same values as ``higher_order.d0_orders`` with its default rule (checked at the
 timing point, reported).  Quadrature error bar: the change when n_rad = 48 -> 40 (an
 over-estimate of the 48-node error).
 
@@ -38,7 +38,6 @@ import math
 import sys
 import time
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -90,34 +89,14 @@ def lean_rule(N: int, n_rad: int = 48) -> dict:
     return dict(n_herm=2 * N, n_cos=N + 2, n_rad=n_rad)
 
 
-@lru_cache(maxsize=None)
-def _fp_unit(N: int):
-    """Fokker-Planck matrices at a0 = m0 = 1; D scales as 1/a0, F as 1/m0."""
-    return higher_order.fokker_planck_matrices(N, 1.0, 1.0)
-
-
-def r_matrix(N, J, *, mu, omega, tau0, theta, gamma0, chi0, **_):
-    """R of higher_order.d0_orders (same formula), Fokker-Planck part scaled from a0 = m0 = 1."""
-    D1, F1 = _fp_unit(N)
-    a0 = mu / (2 * tau0)
-    sbar = 0.5 * (1 + omega)
-    return gamma0 * (D1 / a0 + F1 / (mu * theta)) - chi0 * sbar**2 * J / math.sqrt(2.0)
-
-
 def solve_orders(R, *, mu, tau0, **_):
     """D0*[1..N] from the leading blocks of R, and the sign of each leading minor det R_n."""
-    vals, signs = [], []
-    for n in range(1, R.shape[0] + 1):
-        e0 = np.zeros(n)
-        e0[0] = 1.0
-        vals.append(tau0 * 3 * tau0 / mu * np.linalg.solve(R[:n, :n], e0)[0])
-        signs.append(np.linalg.slogdet(R[:n, :n])[0])
-    return np.array(vals), np.array(signs)
+    signs = [np.linalg.slogdet(R[:n, :n])[0] for n in range(1, R.shape[0] + 1)]
+    return higher_order.d0_from_matrix(R, mu=mu, tau0=tau0), np.array(signs)
 
 
 def orders(N, st, n_rad=48):
-    J = higher_order.collision_matrix(N, st["mu"], st["tau0"], st["alpha0"], **lean_rule(N, n_rad))
-    return solve_orders(r_matrix(N, J, **st), **st)
+    return solve_orders(higher_order.tracer_matrix(N, **st, **lean_rule(N, n_rad)), **st)
 
 
 def state_of(p: dict, g: dict, i) -> dict:
@@ -225,9 +204,10 @@ def time_generated(n: int, seed: int) -> dict:
 
 
 def time_shipped(n_max: int, p: dict) -> dict:
-    """higher_order.d0_orders(N) with its default rule at a point not seen before (its
-    Fokker-Planck cache is cold for every N, as for a user's new point), N = 3..n_max; and
-    the lean path of this script at the same point.  Also the largest difference of the two."""
+    """higher_order.d0_orders(N) with its default rule at a point not seen before, N =
+    3..n_max (the first call of each N includes the one-time exact Fokker-Planck moments of
+    that order, cached per N afterwards); and the lean path of this script at the same point.
+    Also the largest difference of the two."""
     g = sonine_gen.evaluate(**p)
     st = state_of(p, {k: np.atleast_1d(v) for k, v in g.items()}, 0)
     shipped, lean, diff = {}, {}, 0.0
@@ -235,7 +215,6 @@ def time_shipped(n_max: int, p: dict) -> dict:
         t = time.perf_counter()
         v = higher_order.d0_orders(N, **st)
         shipped[N] = time.perf_counter() - t
-        _fp_unit(N)  # the unit matrices are computed once per N, not per point: not in the per-point cost
         t = time.perf_counter()
         w, _ = orders(N, st)
         lean[N] = time.perf_counter() - t
@@ -564,7 +543,7 @@ def write_md(data, rows, path: Path):
          "denominator `det0_2`).",
          f"* **sonineN**: D0*[N], N = 3..{Nmax}, of `sonine_gen.higher_order` (collision matrix by product quadrature; "
          "all orders ≤ N from the leading blocks of one N × N system).  Computed here with a lean rule (n_herm = 2N, "
-         "n_cos = N + 2, exact; n_rad = 48) and the Fokker–Planck matrices scaled from a0 = m0 = 1; quadrature error "
+         "n_cos = N + 2, exact; n_rad = 48) and the Fokker–Planck matrices of `higher_order.tracer_matrix`; quadrature error "
          "bar: the change n_rad = 48 → 40 (an over-estimate of the 48-node error), measured at "
          f"{data['n_quad_checked']} points (every paper and scan point, every {cfg.quad_every}th box point; largest "
          f"relative bar {data['quad_bar']:.1e}, used at the other box points).",
@@ -705,9 +684,9 @@ def write_md(data, rows, path: Path):
                      f"new point; lean rule of this script {nth['lean'][N]:.3f} s |")
         L.append("")
         L.append(f"Lean path against `higher_order.d0_orders` (default rule) at the timing point, all N ≤ {Nmax}: max "
-                 f"relative difference {nth['max_rel_diff']:.1e}.  Most of the shipped cost at a new point is the "
-                 "SymPy Fokker–Planck matrices (cached per (N, a0, m0), hence recomputed at every new point) and the "
-                 "over-sized default rule.")
+                 f"relative difference {nth['max_rel_diff']:.1e}.  The difference in cost is the "
+                 "default rule's larger node counts (and, in the first call of each N, its one-time exact "
+                 "Fokker–Planck moments).")
     camp = S["camp"]
     if camp:
         walls = np.array([r["dsmc"][2] for r in camp])

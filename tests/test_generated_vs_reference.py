@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 import sonine_gen
-from sonine_gen import reference as ref_mod
 from sonine_gen.generated import tracer_d3, tracer_dilute_d3
 
 from sonine_gen import accuracy
@@ -20,25 +19,16 @@ from conftest import EXTRA_KEYS, KEYS
 TOL = 1e-11
 
 
-def _reference_arrays(points: dict, dilute=False) -> dict:
-    return accuracy.reference_arrays(points)  # with the internals the error measure needs
-
-
-def _mu_pstar(points, dilute=False):
-    if dilute:
-        return points["mu"]
-    return np.array([float(points["mu"][i] * ref_mod.pstar(points["phi"][i], points["alpha"][i]))
-                     for i in range(len(points["mu"]))])
-
-
-def _worst(got, ref, mu_pstar):
-    return {k: float(np.max(error(k, got[k], ref, mu_pstar))) for k in KEYS}
+def _worst(got, ref):
+    """Max error per key; ``ref`` from accuracy.reference_arrays (with the internals the
+    measure needs, mu p* among them)."""
+    return {k: float(np.max(error(k, got[k], ref))) for k in KEYS}
 
 
 def test_box_2000_points(box_points):
     got = sonine_gen.evaluate(**box_points)
-    ref = _reference_arrays(box_points)
-    worst = _worst(got, ref, _mu_pstar(box_points))
+    ref = accuracy.reference_arrays(box_points)
+    worst = _worst(got, ref)
     bad = {k: v for k, v in worst.items() if not v <= TOL}
     assert not bad, f"max errors above {TOL}: {bad}"
 
@@ -58,8 +48,8 @@ SPECIAL = [
 def test_special_points(point):
     pts = {k: np.array([v], dtype=float) for k, v in point.items()}
     got = sonine_gen.evaluate(**pts)
-    ref = _reference_arrays(pts)
-    worst = _worst(got, ref, _mu_pstar(pts))
+    ref = accuracy.reference_arrays(pts)
+    worst = _worst(got, ref)
     bad = {k: v for k, v in worst.items() if not v <= TOL}
     assert not bad, bad
     assert all(np.isfinite(got[k]).all() for k in KEYS)
@@ -76,8 +66,8 @@ def test_dilute_scene_against_reference():
     pts["alpha"][:5] = 1.0
     pts["alpha0"][:5] = 1.0
     got = tracer_dilute_d3.evaluate(**pts)
-    ref = _reference_arrays(pts, dilute=True)
-    worst = _worst(got, ref, _mu_pstar(pts, dilute=True))
+    ref = accuracy.reference_arrays(pts)
+    worst = _worst(got, ref)
     bad = {k: v for k, v in worst.items() if not v <= TOL}
     assert not bad, bad
 

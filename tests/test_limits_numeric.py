@@ -17,7 +17,7 @@ import pytest
 import sonine_gen
 from sonine_gen import reference as ref_mod
 
-from _tolerance import term_scale
+from sonine_gen.accuracy import term_scale
 
 SQPI = math.sqrt(math.pi)
 
@@ -35,7 +35,7 @@ def test_mechanically_equivalent():
         assert np.max(np.abs(out[f"DT_{k}"])) <= 1e-13
         assert np.max(np.abs(out[f"DU_{k}"])) <= 1e-13
         assert np.max(np.abs(out[f"D0_{k}"] + out[f"D_{k}"]) / np.abs(out[f"D0_{k}"])) <= 1e-13
-        # Relative to the size of the terms that cancel (tests/_tolerance.py) D^T* is zero to
+        # Relative to the size of the terms that cancel (sonine_gen.accuracy) D^T* is zero to
         # ~1e-11 only: Delta_theta0 amplifies the rounding of tau0 by 1/(theta^-1 - 1) when
         # the bath dominates (gamma* ~ 1e5 here).  Bound it, so that a regression shows.
         assert np.max(np.abs(out[f"DT_{k}"]) / term_scale(f"DT_{k}", out, mu_pstar)) <= 1e-10

@@ -175,7 +175,7 @@ def test_segregation_scene_against_the_reference():
     and tolerance as the general scene (tests/test_generated_vs_reference.py)."""
     from sonine_gen.generated import segregation_d3
 
-    from _tolerance import error
+    from sonine_gen.accuracy import error
 
     p = sample_box(60, seed=21)
     got = segregation_d3.evaluate(**p)

@@ -163,6 +163,11 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
             continue
         r = a.root
         x = name(r.name)
+
+        def residual(indent, a=a):  # f, fp and their shared temporaries at the current value of x
+            return ([f"{indent}const double {name(t.name)} = {pr.doprint(t.expr)};" for t in a.residual]
+                    + [f"{indent}const double f = {pr.doprint(a.f)};", f"{indent}const double fp = {pr.doprint(a.fp)};"])
+
         label = f" ({r.label})" if r.label else ""
         L.append(f"{ind}/* {r.name.name}: root of its residual{label}; {r.doc}".rstrip("; ") + " */")
         if r.guess is None:
@@ -171,10 +176,7 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
             L.append(f"{ind}double _x0_{x} = {pr.doprint(r.start)};")
             L.append(f"{ind}{{")
             L.append(f"{ind}    const double {x} = {pr.doprint(r.guess)};")
-            for s_ in a.residual:
-                L.append(f"{ind}    const double {name(s_.name)} = {pr.doprint(s_.expr)};")
-            L.append(f"{ind}    const double f = {pr.doprint(a.f)};")
-            L.append(f"{ind}    const double fp = {pr.doprint(a.fp)};")
+            L.extend(residual(ind + "    "))
             L.append(f"{ind}    const double g = {x} - f/fp;")
             L.append(f"{ind}    if (fp > 0.0 && g < _x0_{x}) _x0_{x} = g;")
             L.append(f"{ind}}}")
@@ -182,10 +184,7 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
         L.append(f"{ind}{{")
         L.append(f"{ind}    int it;")
         L.append(f"{ind}    for (it = 0; it < SONINE_MAXITER; ++it) {{")
-        for s in a.residual:
-            L.append(f"{ind}        const double {name(s.name)} = {pr.doprint(s.expr)};")
-        L.append(f"{ind}        const double f = {pr.doprint(a.f)};")
-        L.append(f"{ind}        const double fp = {pr.doprint(a.fp)};")
+        L.extend(residual(ind + "        "))
         L.append(f"{ind}        const double step = f/fp;")
         L.append(f"{ind}        {x} = {x} - step;")
         L.append(f"{ind}        if (fabs(step) <= 4.0*DBL_EPSILON*fabs({x}) || step <= 0.0) break;")

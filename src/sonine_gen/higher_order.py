@@ -60,20 +60,29 @@ def _laguerre(c: np.ndarray, x: np.ndarray) -> np.ndarray:
 
 
 @lru_cache(maxsize=None)
-def fokker_planck_matrices(N: int, a0: float, m0: float) -> tuple[np.ndarray, np.ndarray]:
-    """Drift D_kl = int f0M L_l V . V.d(L_k V) and diffusion F_kl = -(m0)^-1 int f0M L_l V .
-    Laplacian(L_k V) (multiply F by T_ex), per unit n0, exact."""
+def _fokker_planck_unit(N: int) -> tuple[np.ndarray, np.ndarray]:
+    """D, F of :func:`fokker_planck_matrices` at a0 = m0 = 1 (exact, SymPy; once per N)."""
     D = np.zeros((N, N))
     F = np.zeros((N, N))
-    A0 = sp.nsimplify(a0) if isinstance(a0, float) else a0
+    one = sp.Integer(1)
     for k in range(N):
-        h = sonine(k, A0 * v2).subs(d_sym, 3)
+        h = sonine(k, v2).subs(d_sym, 3)
         hp, hpp = sp.diff(h, v2), sp.diff(h, v2, 2)
         for l_ in range(N):
-            p = sonine(l_, A0 * v2).subs(d_sym, 3)
-            D[k, l_] = float(maxwell_moment(p * (2 * v2 * hp + h) * v2, A0).subs(d_sym, 3))
-            F[k, l_] = float(-maxwell_moment(p * (2 * (3 + 2) * hp + 4 * v2 * hpp) * v2, A0).subs(d_sym, 3)) / m0
+            p = sonine(l_, v2).subs(d_sym, 3)
+            D[k, l_] = float(maxwell_moment(p * (2 * v2 * hp + h) * v2, one).subs(d_sym, 3))
+            F[k, l_] = float(-maxwell_moment(p * (2 * (3 + 2) * hp + 4 * v2 * hpp) * v2, one).subs(d_sym, 3))
     return D, F
+
+
+def fokker_planck_matrices(N: int, a0: float, m0: float) -> tuple[np.ndarray, np.ndarray]:
+    """Drift D_kl = int f0M L_l V . V.d(L_k V) and diffusion F_kl = -(m0)^-1 int f0M L_l V .
+    Laplacian(L_k V) (multiply F by T_ex), per unit n0, exact.  With W = sqrt(a0) V the
+    Maxwellian and the Sonine polynomials depend on W alone, V.d/dV is scale-free, V.V = W.W/a0
+    and the Laplacian is a0 times that in W: D = D(a0 = 1)/a0 and F = F(m0 = 1)/m0, so the
+    moments are computed once per N (``d0_orders_mp`` keeps the direct a0-dependent form)."""
+    D1, F1 = _fokker_planck_unit(N)
+    return D1 / a0, F1 / m0
 
 
 def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, *, n_herm: int | None = None,
@@ -117,22 +126,31 @@ def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, *, n_herm: i
     return J * norm
 
 
-def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -> np.ndarray:
-    """D0*[1..N] at a steady state (tau0, theta, gamma0* = gamma0/nu, chi0 given)."""
-    m0, T0 = mu, tau0
-    a0 = m0 / (2 * T0)
+def tracer_matrix(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -> np.ndarray:
+    """R of the module docstring at a steady state (tau0, theta, gamma0* = gamma0/nu, chi0
+    given); ``rule``: node counts of :func:`collision_matrix`."""
+    a0 = mu / (2 * tau0)
     tex = 1.0 / theta  # T_ex/T
     J = collision_matrix(N, mu, tau0, alpha0, **rule)
-    D, F = fokker_planck_matrices(N, float(a0), float(m0))
+    D, F = fokker_planck_matrices(N, float(a0), float(mu))
     sbar = 0.5 * (1.0 + omega)
-    R = gamma0 * (D + tex * F) - chi0 * sbar**2 * J / math.sqrt(2.0)
+    return gamma0 * (D + tex * F) - chi0 * sbar**2 * J / math.sqrt(2.0)
+
+
+def d0_from_matrix(R: np.ndarray, *, mu, tau0) -> np.ndarray:
+    """D0*[1..N] from the leading n x n blocks of R (all orders from one system)."""
     out = []
-    for n in range(1, N + 1):
-        Rn = R[:n, :n]
+    for n in range(1, R.shape[0] + 1):
         e0 = np.zeros(n)
         e0[0] = 1.0
-        out.append(tau0 * 3 * T0 / m0 * np.linalg.solve(Rn, e0)[0])
+        out.append(tau0 * 3 * tau0 / mu * np.linalg.solve(R[:n, :n], e0)[0])
     return np.array(out)
+
+
+def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -> np.ndarray:
+    """D0*[1..N] at a steady state (tau0, theta, gamma0* = gamma0/nu, chi0 given)."""
+    R = tracer_matrix(N, mu=mu, omega=omega, alpha0=alpha0, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0, **rule)
+    return d0_from_matrix(R, mu=mu, tau0=tau0)
 
 
 def d0_orders_mp(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, dps: int = 40):
