@@ -3,7 +3,6 @@ SHELL := /bin/bash
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
-SOURCES := $(wildcard derivations/*.py src/sonine_gen/*.py)
 
 .PHONY: all generated run test check-generated bench accuracy maps convergence limits tex resonance figures dsmc dsmc-relaxation reliability clean-venv
 
@@ -16,7 +15,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 generated: $(STAMP)
-	$(PY) derivations/build.py
+	$(PY) -m sonine_gen.build
 
 # Main job: regenerate, then print the default scene's table.
 run: generated
@@ -34,49 +33,49 @@ test: check-generated
 	$(PY) -m pytest -q
 
 bench: generated
-	$(PY) benchmarks/bench_evaluate.py --csv docs/figures/speed_accuracy.csv
+	$(PY) -m benchmarks.bench_evaluate --csv docs/figures/speed_accuracy.csv
 
 accuracy: generated
-	$(PY) benchmarks/accuracy.py
+	$(PY) -m benchmarks.accuracy
 
 # float64 stability maps against 50 digits (docs/figures/float64_map.*) and the root methods
 # of theta and tau0 side by side (docs/accuracy.md), about 30 s
 maps: generated
-	$(PY) benchmarks/float64_maps.py
-	$(PY) benchmarks/root_methods.py
+	$(PY) -m benchmarks.float64_maps
+	$(PY) -m benchmarks.root_methods
 
 # the paper's limiting closed forms, parsed from its LaTeX, against the model (exit 1 on FAIL)
 limits: generated
-	$(PY) derivations/limits_table.py
+	$(PY) -m reports.limits_table
 
 # N-th Sonine convergence table and chart (docs/convergence.md), about 2 minutes
 convergence: generated
-	$(PY) derivations/convergence.py
+	$(PY) -m reports.convergence
 
 # formula sheet: generated/formulas.tex (committed) -> generated/formulas.pdf (not committed)
 tex: generated
-	$(PY) derivations/compile_sheet.py
+	$(PY) -m reports.compile_sheet
 
 # where the Delta_theta0 resonance lies in the (sigma0/sigma, m0/m) plane of Figs. 13-17
 resonance: generated
-	$(PY) derivations/resonance_table.py
+	$(PY) -m reports.resonance_table
 
 # DSMC validation campaign -> docs/dsmc/ (about 20 minutes on 2 cores; resumes if interrupted)
 dsmc: generated
-	$(PY) derivations/dsmc_campaign.py
+	$(PY) -m reports.dsmc_campaign
 
 # DSMC relaxation rates A, C and relax_ratio at three points around the resonance (~15 min)
 dsmc-relaxation: generated
-	$(PY) derivations/dsmc_relaxation.py
+	$(PY) -m reports.dsmc_relaxation
 
 # the paper's Figs. 1-4, 9-12, 13-17 and the stability map -> docs/figures/, docs/stability.md
 figures: generated
-	$(PY) derivations/paper_figures.py
+	$(PY) -m reports.paper_figures
 
 # where the methods fail: first/second/N-th Sonine D0* against the converged series and DSMC,
 # cost per point of each method -> docs/sonine_reliability.{md,csv} (about 2-3 minutes)
 reliability: generated
-	$(PY) derivations/sonine_reliability.py
+	$(PY) -m reports.sonine_reliability
 
 clean-venv:
 	rm -rf $(VENV)

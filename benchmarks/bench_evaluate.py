@@ -11,8 +11,8 @@ Contenders, all in this process and run:
   found by the same Newton iteration on lambdified, inlined residuals;
 * ``lambdify(cse=True)``: the same, with SymPy's own CSE inside lambdify;
 * ``compiled C -O3`` (also with ``-march=native``, and with small powers as products instead
-  of ``pow``): the same plan printed to C99 by ``sonine_gen.ccodegen`` and compiled by
-  ``sonine_gen.compiled`` (compile time excluded from the timing, reported as a note;
+  of ``pow``): the same plan printed to C99 by ``sonine_gen.engine.printers.c_module`` and compiled by
+  ``sonine_gen.runtime.compiled`` (compile time excluded from the timing, reported as a note;
   compiled into a fresh cache, so it is a real compile);
 * ``mpmath``: the 50-digit reference, timed per point on a sample and extrapolated;
 * scene-specialised modules (DESIGN.md, principle 4) on the same points: the segregation
@@ -35,13 +35,13 @@ import numpy as np
 import sympy as sp
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "derivations"))
+import sonine_gen
+from benchmarks import handwritten
+from derivations import model
+from sonine_gen.validation.accuracy import error
+from sonine_gen.engine.printers import c_module as ccodegen
+from sonine_gen.runtime import compiled
 
-import handwritten  # noqa: E402
-import model  # noqa: E402
-from sonine_gen.accuracy import error  # noqa: E402
-import sonine_gen  # noqa: E402
-from sonine_gen import ccodegen, compiled, reference  # noqa: E402
 
 
 def sample(n, seed=1):
@@ -124,7 +124,7 @@ def main(argv=None):
     ap.add_argument("--csv", type=Path, default=None,
                     help="write cost per point and float64 error of D0* per method (make bench: docs/figures/speed_accuracy.csv)")
     a = ap.parse_args(argv)
-    from sonine_gen import accuracy
+    from sonine_gen.validation import accuracy
     from sonine_gen.generated import segregation_d3, tracer_d3, tracer_dilute_d3, tracer_dry_d3
 
     pts = sample(a.points)
@@ -149,7 +149,7 @@ def main(argv=None):
     diffs = {k: float(np.max(error(k, h[k], g, pts["mu"] * g["pstar"]))) for k in h}
     worst = max(diffs, key=diffs.get)
     notes.append(f"hand-written: {len(h)} of {len(g)} outputs, max difference to generated {diffs[worst]:.1e} ({worst}; "
-                 "relative, D^T* D* D_U* zeta* zeta0* against term size, sonine_gen.accuracy)")
+                 "relative, D^T* D* D_U* zeta* zeta0* against term size, sonine_gen.validation.accuracy)")
     del g, h
     sub = {k: v[:1000] for k, v in pts.items()}
     g = sonine_gen.evaluate(**sub)
@@ -185,7 +185,7 @@ def main(argv=None):
     imports = {m: import_seconds(m, 3 if a.points < 10**5 else 7)
                for m in ("sonine_gen.generated.tracer_d3", "sonine_gen")}
     print(f"general scene, all {len(g)} outputs, {a.points} points (medians of {a.repeats}); "
-          f"float64 error against 50 digits on {a.mp_points} points (sonine_gen.accuracy)")
+          f"float64 error against 50 digits on {a.mp_points} points (sonine_gen.validation.accuracy)")
     print(f"  {'method':<30} {'seconds':>10} {'ns/point':>10} {'x generated':>12} {'err D0_2':>9} {'worst':>9}")
     for name, tt in rows:
         e = errs.get(name, {})

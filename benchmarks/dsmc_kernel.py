@@ -1,4 +1,4 @@
-"""Is a compiled DSMC kernel worth it?  Steps per second of sonine_gen.dsmc's vectorised
+"""Is a compiled DSMC kernel worth it?  Steps per second of sonine_gen.simulation.dsmc's vectorised
 numpy step against the same algorithm as a numba kernel (sequential loops, numba's own RNG),
 same N, N0, dt, same process, medians over repeats.  Not part of the toolkit: the
 measurement behind the choice recorded in docs/dsmc.md.  Run: .venv/bin/python
@@ -10,9 +10,7 @@ import time
 
 import numpy as np
 
-from sonine_gen import dsmc
-
-
+from sonine_gen.simulation import dsmc
 def numba_kernel():
     import numba
 

@@ -1,7 +1,7 @@
 """`make maps`: numerical stability maps of the generated float64 code (issue 7, item 2).
 
 Error of every output of the general scene against the 50-digit mpmath reference, in the
-measure of :mod:`sonine_gen.accuracy` (relative; for outputs that change sign, against the
+measure of :mod:`sonine_gen.validation.accuracy` (relative; for outputs that change sign, against the
 size of their terms), over
 
 * (1 - alpha, mu) on log scales, 1 - alpha in [1e-12, 0.7], mu in [1e-4, 1e4], alpha0 = alpha,
@@ -9,7 +9,7 @@ size of their terms), over
 * (1 - alpha0, mu) at alpha = 1 (elastic host, nearly elastic tracer), omega = 2;
 * the neighbourhood of the mechanically equivalent point, mu - 1 and omega - 1 in
   +-[1e-12, 1e-1] and exactly 0;
-* the exact limit points of ``sonine_gen.accuracy.EXACT_POINTS`` (alpha = 1, mu = omega = 1,
+* the exact limit points of ``sonine_gen.validation.accuracy.EXACT_POINTS`` (alpha = 1, mu = omega = 1,
   phi = 1e-12) and the dilute scene (phi = 0 at fixed lambda).
 
 Writes docs/figures/float64_map{suffix}.png/.pdf (worst error over all outputs, per cell)
@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sonine_gen import accuracy
+from sonine_gen.validation import accuracy
 from sonine_gen.generated import tracer_d3, tracer_dilute_d3
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -98,7 +98,7 @@ def write_csv(res: dict, path: Path) -> None:
 
 
 def plot(res: dict, path: Path) -> None:
-    from sonine_gen.figures import pyplot, save
+    from sonine_gen.runtime.figures import pyplot, save
 
     plt = pyplot()
     grids = [(t, v) for t, v in res.items() if v[2] is not None]

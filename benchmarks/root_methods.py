@@ -29,7 +29,7 @@ import time
 import mpmath as mp
 import numpy as np
 
-from sonine_gen import reference
+from sonine_gen.validation import reference
 from sonine_gen.generated import tracer_d3
 from sonine_gen.generated._runtime import _monotone_newton
 

@@ -1,6 +1,6 @@
 """Collision frequencies, cooling rate, K0 and Fokker-Planck moments, derived in general d.
 
-Everything here comes out of the moment engine ``sonine_gen.moments`` from the defining
+Everything here comes out of the moment engine ``sonine_gen.engine.moments`` from the defining
 integrals of the paper (b3-b5, b11-b13, 2.25, 3.16 with b7b, b14, and the Fokker-Planck
 operator of 3.7); Appendix C is not used.  Units: m = T = sigma = 1, so m0 = mu = M0/M,
 T0 = tau0 = mu/beta, a0 = m0/2T0 = beta/2, and the reduced frequencies are per
@@ -18,7 +18,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from sonine_gen.moments import Pair, Vec, d, maxwell_moment, pair_moment, v2
+from sonine_gen.engine.moments import Pair, Vec, d, maxwell_moment, pair_moment, v2
 
 M, beta, alpha0 = sp.symbols("M beta alpha0", positive=True)
 chi0, sbar, phi = sp.symbols("chi0 sbar phi", positive=True)

@@ -15,7 +15,7 @@ Where each ingredient comes from, and how it is checked (tests/ and docs/errata.
   b22.2 exactly, and X2* of b17 gains theta*Delta_theta0/tau0^2; every collision moment is
   also checked against a direct quadrature (``tests/test_collision_integrals.py``);
 * Delta_theta0 and Delta_phi0: derived here from d1-d2 by l'Hopital's rule
-  (``sonine_gen.steady``), identical to d4, d5;
+  (``sonine_gen.engine.steady``), identical to d4, d5;
 * host coefficients a*, c* (a5-a7): inputs from the host's own theory (GGG19a), which
   needs the host's integral equations (not derived here).
 """
@@ -28,11 +28,11 @@ from functools import lru_cache
 
 import sympy as sp
 
-import collision
-from sonine_gen import steady
-from sonine_gen.scene import Def, Param, Root, Scene
-from sonine_gen.sonine import SonineSystem
-from sonine_gen.symbols import alpha, alpha0, d, lam, mu, omega, phi, tau0, tex, theta
+from derivations import collision, outputs
+from sonine_gen.engine import steady
+from sonine_gen.engine.scene import Def, Param, Root, Scene
+from sonine_gen.engine.sonine import SonineSystem
+from sonine_gen.engine.symbols import alpha, alpha0, d, lam, mu, omega, phi, tau0, tex, theta
 
 half = sp.Rational(1, 2)
 pi = sp.pi
@@ -664,7 +664,7 @@ phi*Delta_phi0, which stays finite because phi dln(lambda)/dphi -> -1."""
 def general_scene() -> Scene:
     ns = build(general_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
-    return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs)
+    return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs))
 
 
 DRY_DOC = """Dry granular mixture (no gas phase), tracer limit, d = 3, first Sonine approximation.
@@ -680,7 +680,7 @@ is the elastic molecular mixture (the suspension scene with gamma* = gamma0* = 0
 def dry_scene() -> Scene:
     ns = build_dry(dry_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi")]
-    return Scene("tracer_dry_d3", DRY_DOC, inputs, ns.steps, ns.outputs)
+    return Scene("tracer_dry_d3", DRY_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs))
 
 
 SEGREGATION_KEYS = ["theta", "tau0", "gamma", "gamma0", "zeta", "nu1", "D0_1", "D_1", "DT_1", "relax_ratio", "Phi",
@@ -693,7 +693,8 @@ def segregation_scene() -> Scene:
     principle 4): Lambda_1, Lambda_g_1, the coefficients and denominators of 8.3-8.4 and
     the validity inputs; nu2..nu6, the host's a*, c* and the 2x2 systems are pruned."""
     g = general_scene()
-    return Scene("segregation_d3", SEGREGATION_DOC, g.inputs, g.steps, {k: g.outputs[k] for k in SEGREGATION_KEYS})
+    return Scene("segregation_d3", SEGREGATION_DOC, g.inputs, g.steps, {k: g.outputs[k] for k in SEGREGATION_KEYS},
+                 outputs.docs(SEGREGATION_KEYS))
 
 
 SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
@@ -715,21 +716,21 @@ def disk_scene() -> Scene:
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0")] + [
         Param(phi, 0.0, 0.8, doc="solid area fraction (2.9, d = 2); the contact values diverge at 1"),
         PARAMS["lam"], PARAMS["lam0"]]
-    outputs = {k: v for k, v in ns.outputs.items() if not k.startswith(("D_", "Lambda", "xi", "Phi"))}
-    return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, outputs)
+    kept = {k: v for k, v in ns.outputs.items() if not k.startswith(("D_", "Lambda", "xi", "Phi"))}
+    return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, kept, outputs.docs(kept))
 
 
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_scene() -> Scene:
     ns = build(dilute_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "lam")]
-    return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs)
+    return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs))
 
 
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_elastic_scene() -> Scene:
     """Dilute, elastic (alpha = alpha0 = 1): theta = tau0 = 1, checked symbolically."""
-    from sonine_gen.limits import restrict
+    from sonine_gen.engine.limits import restrict
 
     base = dilute_scene()
     return restrict(base, "limits_dilute_elastic_d3",
@@ -741,7 +742,7 @@ def dilute_elastic_scene() -> Scene:
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_equivalent_scene() -> Scene:
     """Dilute, mechanically equivalent tracer (mu = omega = 1, alpha0 = alpha): tau0 = 1."""
-    from sonine_gen.limits import restrict
+    from sonine_gen.engine.limits import restrict
 
     base = dilute_scene()
     return restrict(base, "limits_dilute_equivalent_d3",
@@ -754,7 +755,7 @@ def dilute_equivalent_scene() -> Scene:
 def elastic_scene() -> Scene:
     """Elastic suspension at finite density (alpha = alpha0 = 1): theta = tau0 = 1, checked
     symbolically; Delta_theta0 stays finite (the l'Hopital value of d4 at zeta* = zeta0* = 0)."""
-    from sonine_gen.limits import restrict
+    from sonine_gen.engine.limits import restrict
 
     return restrict(general_scene(), "limits_elastic_d3",
                     "Elastic suspension at finite density (alpha = alpha0 = 1), d = 3: theta = tau0 = 1;\n"
@@ -765,7 +766,7 @@ def elastic_scene() -> Scene:
 def equivalent_scene() -> Scene:
     """Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha):
     tau0 = 1, gamma0* = gamma*, and Delta_theta0 = phi Delta_phi0 = 0 (d4, d5) symbolically."""
-    from sonine_gen.limits import restrict
+    from sonine_gen.engine.limits import restrict
 
     return restrict(general_scene(), "limits_equivalent_d3",
                     "Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha), d = 3:\n"
@@ -781,7 +782,7 @@ def mass_ratio_scene() -> Scene:
     tracer (Lorentz, mu -> 0) and a heavy one (Brownian, mu -> oo).  With the bath, gamma0* =
     (omega/mu)(R0/R) lambda grows as 1/mu, so the Lorentz limit is friction-dominated:
     D0*[k] -> 1/gamma0* in both approximations (unlike the bath-free 13/12)."""
-    from sonine_gen.limits import asymptotic
+    from sonine_gen.engine.limits import asymptotic
 
     return asymptotic(elastic_scene(), "limits_mass_ratio_d3",
                       "Elastic suspension at finite density, d = 3: leading order of each coefficient as mu -> 0\n"
@@ -792,7 +793,7 @@ def mass_ratio_scene() -> Scene:
 def weakly_inelastic_scene() -> Scene:
     """Dilute, mechanically equivalent, to first order in 1 - alpha (theta from the implicit
     function theorem on 2.18 at alpha = 1, where u_theta = 0)."""
-    from sonine_gen.limits import first_order
+    from sonine_gen.engine.limits import first_order
 
     return first_order(dilute_equivalent_scene(), "limits_weakly_inelastic_d3",
                        "Dilute, mechanically equivalent tracer, d = 3, to first order in 1 - alpha: value at alpha = 1\n"
@@ -803,7 +804,7 @@ def weakly_inelastic_scene() -> Scene:
 def elastic_bath_free_scene() -> Scene:
     """Dilute, elastic and without bath (lambda -> 0): the classical elastic hard-sphere
     mixture in the tracer limit (Chapman-Cowling), theta = tau0 = 1, gamma* = gamma0* = 0."""
-    from sonine_gen.limits import restrict
+    from sonine_gen.engine.limits import restrict
 
     base = dilute_elastic_scene()
     return restrict(base, "limits_elastic_bath_free_d3",

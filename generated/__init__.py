@@ -1,1 +1,1 @@
-"""Generated evaluators (see derivations/build.py). Import only numpy."""
+"""Generated evaluators (see sonine_gen/build.py). Import only numpy."""

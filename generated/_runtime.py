@@ -1,9 +1,16 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "(shared runtime)" with SymPy 1.14.0.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "(shared runtime)" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
-"""Input validation and the root solver shared by the generated modules (numpy only)."""
+"""Input validation, chunked evaluation and the root solver of the generated modules (numpy only).
+
+A real source file (linted and tested like any other); `make` copies it to
+``generated/_runtime.py`` under the generated-file header, so that the generated package is
+self-contained.  Each generated module passes its ``PARAMS`` (name -> (low, high, doc)) and
+``INTERVALS`` (name -> interval text such as "(0.0, 1.0]", whose brackets say which ends are
+admitted) to :func:`_prepare`.
+"""
 
 import numpy
 
@@ -18,23 +25,25 @@ def _as_array(name, value):
     return x
 
 
-def _check_range(name, x, lo, hi, lo_open, hi_open, interval):
+def _check_range(name, x, lo, hi, interval):
+    """ValueError unless every element of ``x`` lies in ``interval`` ("(lo, hi]" etc.)."""
     if numpy.isnan(x).any():
         raise ValueError(f"{name} contains NaN; valid range is {interval}")
-    bad = (x <= lo) if lo_open else (x < lo)
-    bad = bad | ((x >= hi) if hi_open else (x > hi))
+    bad = (x <= lo) if interval[0] == "(" else (x < lo)
+    bad = bad | ((x >= hi) if interval[-1] == ")" else (x > hi))
     if bad.any():
         first = float(x[bad].flat[0]) if x.ndim else float(x)
         raise ValueError(f"{name} must lie in {interval}, got {first!r}")
 
 
-def _prepare(params, args):
-    """Validate the inputs (name -> value) against ``params`` (name -> (lo, hi, lo_open,
-    hi_open, interval text)) and broadcast them to a common shape."""
+def _prepare(params, intervals, args):
+    """Validate the inputs ``args`` (name -> value) against ``params`` (name -> (low, high,
+    doc)) and ``intervals`` (name -> interval text) and broadcast them to one shape: every
+    array the formulas see has that shape, so a constant expression needs no shape trick."""
     arrays = {}
-    for name, (lo, hi, lo_open, hi_open, interval) in params.items():
+    for name, (lo, hi, _doc) in params.items():
         x = _as_array(name, args[name])
-        _check_range(name, x, lo, hi, lo_open, hi_open, interval)
+        _check_range(name, x, lo, hi, intervals[name])
         arrays[name] = x
     try:
         shape = numpy.broadcast_shapes(*(a.shape for a in arrays.values()))
@@ -75,6 +84,7 @@ def _monotone_newton(fun, x, maxiter=200, guess=None):
     result does not depend on the other elements of the batch.  With ``guess`` (Root.guess),
     one Newton step from it replaces ``x`` where it lands left of ``x`` with a positive slope
     (for a residual convex between guess and root, at or right of the root)."""
+    x = numpy.asarray(x, dtype=numpy.float64)
     if guess is not None:
         with numpy.errstate(all="ignore"):  # a guess outside the domain is simply not used
             f, fp = fun(guess)

@@ -1,53 +1,53 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "limits_dilute_elastic_d3" with SymPy 1.14.0.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "limits_dilute_elastic_d3" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 
 """Dilute elastic limit (alpha = alpha0 = 1, phi -> 0 at fixed lambda), d = 3: theta = tau0 = 1;
 gamma* = lam, gamma0* = (omega/mu) lam.  4.18 (corrected, E4) and 4.19 in closed form.
 
-Inputs (valid ranges):
+Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
 
 * ``mu`` in (0.0, inf): mass ratio m0/m
 * ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
 * ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
 
-Outputs of :func:`evaluate` (dict of float64 arrays):
+Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays):
 
-* ``theta``
-* ``tau0``
-* ``gamma``
-* ``gamma0``
-* ``zeta``
-* ``zeta0``
-* ``nu1``
-* ``nu2``
-* ``nu3``
-* ``nu4``
-* ``nu5``
-* ``nu6``
-* ``D0_1``
-* ``D0_2``
-* ``D_1``
-* ``D_2``
-* ``DT_1``
-* ``DT_2``
-* ``DU_1``
-* ``DU_2``
-* ``relax_ratio``
-* ``Phi``
-* ``detT_1``
-* ``detT_2``
-* ``det0_2``
-* ``decay_1``
-* ``decay_2``
-* ``pstar``
-* ``xi``
-* ``Lambda_1``
-* ``Lambda_g_1``
-* ``Lambda_2``
-* ``Lambda_g_2``
+* ``theta``: theta = T/T_ex, granular temperature over bath temperature (2.18)
+* ``tau0``: tau0 = T0/T, tracer over granular temperature (2.29)
+* ``gamma``: gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)
+* ``gamma0``: gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)
+* ``zeta``: zeta*, reduced cooling rate of the grains (2.17)
+* ``zeta0``: zeta0*, reduced cooling rate of the tracer (2.25, 2.27)
+* ``nu1``: nu1*, reduced collision frequency (b3)
+* ``nu2``: nu2*, reduced collision frequency (b4)
+* ``nu3``: nu3*, reduced collision frequency (b5)
+* ``nu4``: nu4*, reduced collision frequency (b11)
+* ``nu5``: nu5*, reduced collision frequency (b12)
+* ``nu6``: nu6*, reduced collision frequency (b13)
+* ``D0_1``: D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine
+* ``D0_2``: D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine
+* ``D_1``: D*, reduced mutual diffusion coefficient (4.8), 1st Sonine
+* ``D_2``: D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine
+* ``DT_1``: D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine
+* ``DT_2``: D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine
+* ``DU_1``: D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine
+* ``DU_2``: D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine
+* ``relax_ratio``: C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 (docs/resonance.md)
+* ``Phi``: Phi, the coupling of D* to D^T* (b21)
+* ``detT_1``: nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)
+* ``detT_2``: determinant of the 2x2 D^T* Sonine system (b15)
+* ``det0_2``: determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)
+* ``decay_1``: tracer-mode decay rate per k^2 (6.7), 1st Sonine
+* ``decay_2``: tracer-mode decay rate per k^2 (6.7), 2nd Sonine
+* ``pstar``: p*, reduced pressure (3.15)
+* ``xi``: xi = p* + phi dp*/dphi (Sec. VIII)
+* ``Lambda_1``: Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine
+* ``Lambda_g_1``: dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine
+* ``Lambda_2``: Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine
+* ``Lambda_g_2``: dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine
 """
 
 import numpy
@@ -55,15 +55,53 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_elastic_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
 OPERATION_COUNT = 238  # SymPy count_ops of the emitted steps
 
-#: name -> (lo, hi, lo_open, hi_open, interval text)
-_PARAMS = {
-    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
+#: input name -> (low, high, meaning)
+PARAMS = {
+    'mu': (0.0, float('inf'), 'mass ratio m0/m'),
+    'omega': (0.0, float('inf'), 'diameter ratio sigma0/sigma'),
+    'lam': (0.0, float('inf'), 'lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))'),
 }
+#: input name -> valid interval; a round bracket excludes that end
+INTERVALS = {'mu': '(0.0, inf)', 'omega': '(0.0, inf)', 'lam': '(0.0, inf)'}
+#: output key -> meaning (equation labels of the paper)
+OUTPUTS = {
+    'theta': 'theta = T/T_ex, granular temperature over bath temperature (2.18)',
+    'tau0': 'tau0 = T0/T, tracer over granular temperature (2.29)',
+    'gamma': 'gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)',
+    'gamma0': 'gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)',
+    'zeta': 'zeta*, reduced cooling rate of the grains (2.17)',
+    'zeta0': 'zeta0*, reduced cooling rate of the tracer (2.25, 2.27)',
+    'nu1': 'nu1*, reduced collision frequency (b3)',
+    'nu2': 'nu2*, reduced collision frequency (b4)',
+    'nu3': 'nu3*, reduced collision frequency (b5)',
+    'nu4': 'nu4*, reduced collision frequency (b11)',
+    'nu5': 'nu5*, reduced collision frequency (b12)',
+    'nu6': 'nu6*, reduced collision frequency (b13)',
+    'D0_1': 'D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine',
+    'D0_2': 'D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine',
+    'D_1': 'D*, reduced mutual diffusion coefficient (4.8), 1st Sonine',
+    'D_2': 'D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine',
+    'DT_1': 'D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine',
+    'DT_2': 'D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine',
+    'DU_1': 'D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine',
+    'DU_2': 'D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine',
+    'relax_ratio': 'C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 (docs/resonance.md)',
+    'Phi': 'Phi, the coupling of D* to D^T* (b21)',
+    'detT_1': 'nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)',
+    'detT_2': 'determinant of the 2x2 D^T* Sonine system (b15)',
+    'det0_2': 'determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)',
+    'decay_1': 'tracer-mode decay rate per k^2 (6.7), 1st Sonine',
+    'decay_2': 'tracer-mode decay rate per k^2 (6.7), 2nd Sonine',
+    'pstar': 'p*, reduced pressure (3.15)',
+    'xi': 'xi = p* + phi dp*/dphi (Sec. VIII)',
+    'Lambda_1': 'Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine',
+    'Lambda_g_1': 'dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine',
+    'Lambda_2': 'Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine',
+    'Lambda_g_2': 'dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine',
+}
+OUTPUT_KEYS = tuple(OUTPUTS)
 
 
 def evaluate(mu, omega, lam):
@@ -73,7 +111,7 @@ def evaluate(mu, omega, lam):
     is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
     (``_runtime.CHUNK`` points).
     """
-    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'lam': lam})
+    _args, _shape = _prepare(PARAMS, INTERVALS, {'mu': mu, 'omega': omega, 'lam': lam})
     return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'lam')], _shape, OUTPUT_KEYS)
 
 
@@ -180,168 +218,3 @@ def _block(mu, omega, lam):
         'Lambda_2': Lambda_2,
         'Lambda_g_2': Lambda_g_1,
     }
-
-
-def theta(mu, omega, lam):
-    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['theta']
-
-
-def tau0(mu, omega, lam):
-    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['tau0']
-
-
-def gamma(mu, omega, lam):
-    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['gamma']
-
-
-def gamma0(mu, omega, lam):
-    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['gamma0']
-
-
-def zeta(mu, omega, lam):
-    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['zeta']
-
-
-def zeta0(mu, omega, lam):
-    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['zeta0']
-
-
-def nu1(mu, omega, lam):
-    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['nu1']
-
-
-def nu2(mu, omega, lam):
-    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['nu2']
-
-
-def nu3(mu, omega, lam):
-    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['nu3']
-
-
-def nu4(mu, omega, lam):
-    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['nu4']
-
-
-def nu5(mu, omega, lam):
-    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['nu5']
-
-
-def nu6(mu, omega, lam):
-    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['nu6']
-
-
-def D0_1(mu, omega, lam):
-    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['D0_1']
-
-
-def D0_2(mu, omega, lam):
-    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['D0_2']
-
-
-def D_1(mu, omega, lam):
-    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['D_1']
-
-
-def D_2(mu, omega, lam):
-    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['D_2']
-
-
-def DT_1(mu, omega, lam):
-    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['DT_1']
-
-
-def DT_2(mu, omega, lam):
-    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['DT_2']
-
-
-def DU_1(mu, omega, lam):
-    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['DU_1']
-
-
-def DU_2(mu, omega, lam):
-    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['DU_2']
-
-
-def relax_ratio(mu, omega, lam):
-    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['relax_ratio']
-
-
-def Phi(mu, omega, lam):
-    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['Phi']
-
-
-def detT_1(mu, omega, lam):
-    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['detT_1']
-
-
-def detT_2(mu, omega, lam):
-    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['detT_2']
-
-
-def det0_2(mu, omega, lam):
-    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['det0_2']
-
-
-def decay_1(mu, omega, lam):
-    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['decay_1']
-
-
-def decay_2(mu, omega, lam):
-    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['decay_2']
-
-
-def pstar(mu, omega, lam):
-    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['pstar']
-
-
-def xi(mu, omega, lam):
-    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['xi']
-
-
-def Lambda_1(mu, omega, lam):
-    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['Lambda_1']
-
-
-def Lambda_g_1(mu, omega, lam):
-    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['Lambda_g_1']
-
-
-def Lambda_2(mu, omega, lam):
-    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['Lambda_2']
-
-
-def Lambda_g_2(mu, omega, lam):
-    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, lam)['Lambda_g_2']

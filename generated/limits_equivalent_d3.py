@@ -1,53 +1,53 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "limits_equivalent_d3" with SymPy 1.14.0.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "limits_equivalent_d3" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 
 """Mechanically equivalent tracer at finite density (mu = omega = 1, alpha0 = alpha), d = 3:
 tau0 = 1; D^T* = D_U* = 0 and D0* = -D* (4.15, Sec. VIII A).
 
-Inputs (valid ranges):
+Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
 
 * ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
 * ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
 * ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
 
-Outputs of :func:`evaluate` (dict of float64 arrays):
+Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays):
 
-* ``theta``
-* ``tau0``
-* ``gamma``
-* ``gamma0``
-* ``zeta``
-* ``zeta0``
-* ``nu1``
-* ``nu2``
-* ``nu3``
-* ``nu4``
-* ``nu5``
-* ``nu6``
-* ``D0_1``
-* ``D0_2``
-* ``D_1``
-* ``D_2``
-* ``DT_1``
-* ``DT_2``
-* ``DU_1``
-* ``DU_2``
-* ``relax_ratio``
-* ``Phi``
-* ``detT_1``
-* ``detT_2``
-* ``det0_2``
-* ``decay_1``
-* ``decay_2``
-* ``pstar``
-* ``xi``
-* ``Lambda_1``
-* ``Lambda_g_1``
-* ``Lambda_2``
-* ``Lambda_g_2``
+* ``theta``: theta = T/T_ex, granular temperature over bath temperature (2.18)
+* ``tau0``: tau0 = T0/T, tracer over granular temperature (2.29)
+* ``gamma``: gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)
+* ``gamma0``: gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)
+* ``zeta``: zeta*, reduced cooling rate of the grains (2.17)
+* ``zeta0``: zeta0*, reduced cooling rate of the tracer (2.25, 2.27)
+* ``nu1``: nu1*, reduced collision frequency (b3)
+* ``nu2``: nu2*, reduced collision frequency (b4)
+* ``nu3``: nu3*, reduced collision frequency (b5)
+* ``nu4``: nu4*, reduced collision frequency (b11)
+* ``nu5``: nu5*, reduced collision frequency (b12)
+* ``nu6``: nu6*, reduced collision frequency (b13)
+* ``D0_1``: D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine
+* ``D0_2``: D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine
+* ``D_1``: D*, reduced mutual diffusion coefficient (4.8), 1st Sonine
+* ``D_2``: D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine
+* ``DT_1``: D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine
+* ``DT_2``: D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine
+* ``DU_1``: D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine
+* ``DU_2``: D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine
+* ``relax_ratio``: C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 (docs/resonance.md)
+* ``Phi``: Phi, the coupling of D* to D^T* (b21)
+* ``detT_1``: nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)
+* ``detT_2``: determinant of the 2x2 D^T* Sonine system (b15)
+* ``det0_2``: determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)
+* ``decay_1``: tracer-mode decay rate per k^2 (6.7), 1st Sonine
+* ``decay_2``: tracer-mode decay rate per k^2 (6.7), 2nd Sonine
+* ``pstar``: p*, reduced pressure (3.15)
+* ``xi``: xi = p* + phi dp*/dphi (Sec. VIII)
+* ``Lambda_1``: Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine
+* ``Lambda_g_1``: dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine
+* ``Lambda_2``: Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine
+* ``Lambda_g_2``: dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine
 """
 
 import numpy
@@ -55,15 +55,53 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_equivalent_d3'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'D_1', 'D_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'Phi', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1', 'Lambda_2', 'Lambda_g_2')
 OPERATION_COUNT = 442  # SymPy count_ops of the emitted steps
 
-#: name -> (lo, hi, lo_open, hi_open, interval text)
-_PARAMS = {
-    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
-    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
-    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+#: input name -> (low, high, meaning)
+PARAMS = {
+    'alpha': (0.0, 1.0, 'grain-grain coefficient of restitution'),
+    'phi': (0.0, 0.6, 'solid volume fraction (2.9)'),
+    'tex': (0.0, float('inf'), 'reduced bath temperature T_ex* (2.20)'),
 }
+#: input name -> valid interval; a round bracket excludes that end
+INTERVALS = {'alpha': '(0.0, 1.0]', 'phi': '(0.0, 0.6)', 'tex': '(0.0, inf)'}
+#: output key -> meaning (equation labels of the paper)
+OUTPUTS = {
+    'theta': 'theta = T/T_ex, granular temperature over bath temperature (2.18)',
+    'tau0': 'tau0 = T0/T, tracer over granular temperature (2.29)',
+    'gamma': 'gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)',
+    'gamma0': 'gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)',
+    'zeta': 'zeta*, reduced cooling rate of the grains (2.17)',
+    'zeta0': 'zeta0*, reduced cooling rate of the tracer (2.25, 2.27)',
+    'nu1': 'nu1*, reduced collision frequency (b3)',
+    'nu2': 'nu2*, reduced collision frequency (b4)',
+    'nu3': 'nu3*, reduced collision frequency (b5)',
+    'nu4': 'nu4*, reduced collision frequency (b11)',
+    'nu5': 'nu5*, reduced collision frequency (b12)',
+    'nu6': 'nu6*, reduced collision frequency (b13)',
+    'D0_1': 'D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine',
+    'D0_2': 'D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine',
+    'D_1': 'D*, reduced mutual diffusion coefficient (4.8), 1st Sonine',
+    'D_2': 'D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine',
+    'DT_1': 'D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine',
+    'DT_2': 'D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine',
+    'DU_1': 'D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine',
+    'DU_2': 'D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine',
+    'relax_ratio': 'C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 (docs/resonance.md)',
+    'Phi': 'Phi, the coupling of D* to D^T* (b21)',
+    'detT_1': 'nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)',
+    'detT_2': 'determinant of the 2x2 D^T* Sonine system (b15)',
+    'det0_2': 'determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)',
+    'decay_1': 'tracer-mode decay rate per k^2 (6.7), 1st Sonine',
+    'decay_2': 'tracer-mode decay rate per k^2 (6.7), 2nd Sonine',
+    'pstar': 'p*, reduced pressure (3.15)',
+    'xi': 'xi = p* + phi dp*/dphi (Sec. VIII)',
+    'Lambda_1': 'Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine',
+    'Lambda_g_1': 'dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine',
+    'Lambda_2': 'Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine',
+    'Lambda_g_2': 'dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 2nd Sonine',
+}
+OUTPUT_KEYS = tuple(OUTPUTS)
 
 
 def evaluate(alpha, phi, tex):
@@ -73,7 +111,7 @@ def evaluate(alpha, phi, tex):
     is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
     (``_runtime.CHUNK`` points).
     """
-    _args, _shape = _prepare(_PARAMS, {'alpha': alpha, 'phi': phi, 'tex': tex})
+    _args, _shape = _prepare(PARAMS, INTERVALS, {'alpha': alpha, 'phi': phi, 'tex': tex})
     return _chunked(_block, [_args[a] for a in ('alpha', 'phi', 'tex')], _shape, OUTPUT_KEYS)
 
 
@@ -112,7 +150,7 @@ def _block(alpha, phi, tex):
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
         return _h0_0 + _r1_0 + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
-    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * alpha, guess=eps/(v_theta_guess*(v_theta_guess + 1)) + 0.0 * alpha)
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps), guess=eps/(v_theta_guess*(v_theta_guess + 1)))
     theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = lambda_/numpy.sqrt(theta)
     gamma = _c1_0
@@ -213,168 +251,3 @@ def _block(alpha, phi, tex):
         'Lambda_2': Lambda_2,
         'Lambda_g_2': Lambda_g_2,
     }
-
-
-def theta(alpha, phi, tex):
-    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['theta']
-
-
-def tau0(alpha, phi, tex):
-    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['tau0']
-
-
-def gamma(alpha, phi, tex):
-    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['gamma']
-
-
-def gamma0(alpha, phi, tex):
-    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['gamma0']
-
-
-def zeta(alpha, phi, tex):
-    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['zeta']
-
-
-def zeta0(alpha, phi, tex):
-    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['zeta0']
-
-
-def nu1(alpha, phi, tex):
-    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['nu1']
-
-
-def nu2(alpha, phi, tex):
-    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['nu2']
-
-
-def nu3(alpha, phi, tex):
-    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['nu3']
-
-
-def nu4(alpha, phi, tex):
-    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['nu4']
-
-
-def nu5(alpha, phi, tex):
-    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['nu5']
-
-
-def nu6(alpha, phi, tex):
-    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['nu6']
-
-
-def D0_1(alpha, phi, tex):
-    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['D0_1']
-
-
-def D0_2(alpha, phi, tex):
-    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['D0_2']
-
-
-def D_1(alpha, phi, tex):
-    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['D_1']
-
-
-def D_2(alpha, phi, tex):
-    """Output ``D_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['D_2']
-
-
-def DT_1(alpha, phi, tex):
-    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['DT_1']
-
-
-def DT_2(alpha, phi, tex):
-    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['DT_2']
-
-
-def DU_1(alpha, phi, tex):
-    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['DU_1']
-
-
-def DU_2(alpha, phi, tex):
-    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['DU_2']
-
-
-def relax_ratio(alpha, phi, tex):
-    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['relax_ratio']
-
-
-def Phi(alpha, phi, tex):
-    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['Phi']
-
-
-def detT_1(alpha, phi, tex):
-    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['detT_1']
-
-
-def detT_2(alpha, phi, tex):
-    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['detT_2']
-
-
-def det0_2(alpha, phi, tex):
-    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['det0_2']
-
-
-def decay_1(alpha, phi, tex):
-    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['decay_1']
-
-
-def decay_2(alpha, phi, tex):
-    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['decay_2']
-
-
-def pstar(alpha, phi, tex):
-    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['pstar']
-
-
-def xi(alpha, phi, tex):
-    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['xi']
-
-
-def Lambda_1(alpha, phi, tex):
-    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['Lambda_1']
-
-
-def Lambda_g_1(alpha, phi, tex):
-    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['Lambda_g_1']
-
-
-def Lambda_2(alpha, phi, tex):
-    """Output ``Lambda_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['Lambda_2']
-
-
-def Lambda_g_2(alpha, phi, tex):
-    """Output ``Lambda_g_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(alpha, phi, tex)['Lambda_g_2']

@@ -1,37 +1,37 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "limits_mass_ratio_d3" with SymPy 1.14.0.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "limits_mass_ratio_d3" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 
 """Elastic suspension at finite density, d = 3: leading order of each coefficient as mu -> 0
 (suffix _lorentz) and mu -> oo (suffix _brownian); the coefficient of mu^k in the other quantities.
 
-Inputs (valid ranges):
+Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
 
 * ``mu`` in (0.0, inf): mass ratio m0/m
 * ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
 * ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
 * ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
 
-Outputs of :func:`evaluate` (dict of float64 arrays):
+Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays):
 
-* ``D0_1_lorentz``
-* ``D0_2_lorentz``
-* ``D_1_lorentz``
-* ``D_2_lorentz``
-* ``DT_1_lorentz``
-* ``DT_2_lorentz``
-* ``DU_1_lorentz``
-* ``DU_2_lorentz``
-* ``D0_1_brownian``
-* ``D0_2_brownian``
-* ``D_1_brownian``
-* ``D_2_brownian``
-* ``DT_1_brownian``
-* ``DT_2_brownian``
-* ``DU_1_brownian``
-* ``DU_2_brownian``
+* ``D0_1_lorentz``: D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine: leading term as mu -> 0
+* ``D0_2_lorentz``: D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> 0
+* ``D_1_lorentz``: D*, reduced mutual diffusion coefficient (4.8), 1st Sonine: leading term as mu -> 0
+* ``D_2_lorentz``: D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> 0
+* ``DT_1_lorentz``: D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine: leading term as mu -> 0
+* ``DT_2_lorentz``: D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> 0
+* ``DU_1_lorentz``: D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine: leading term as mu -> 0
+* ``DU_2_lorentz``: D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine: leading term as mu -> 0
+* ``D0_1_brownian``: D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine: leading term as mu -> oo
+* ``D0_2_brownian``: D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> oo
+* ``D_1_brownian``: D*, reduced mutual diffusion coefficient (4.8), 1st Sonine: leading term as mu -> oo
+* ``D_2_brownian``: D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> oo
+* ``DT_1_brownian``: D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine: leading term as mu -> oo
+* ``DT_2_brownian``: D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> oo
+* ``DU_1_brownian``: D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine: leading term as mu -> oo
+* ``DU_2_brownian``: D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine: leading term as mu -> oo
 """
 
 import numpy
@@ -39,16 +39,37 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_mass_ratio_d3'
-OUTPUT_KEYS = ('D0_1_lorentz', 'D0_2_lorentz', 'D_1_lorentz', 'D_2_lorentz', 'DT_1_lorentz', 'DT_2_lorentz', 'DU_1_lorentz', 'DU_2_lorentz', 'D0_1_brownian', 'D0_2_brownian', 'D_1_brownian', 'D_2_brownian', 'DT_1_brownian', 'DT_2_brownian', 'DU_1_brownian', 'DU_2_brownian')
 OPERATION_COUNT = 151  # SymPy count_ops of the emitted steps
 
-#: name -> (lo, hi, lo_open, hi_open, interval text)
-_PARAMS = {
-    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
-    'tex': (0.0, float('inf'), True, True, '(0.0, inf)'),
+#: input name -> (low, high, meaning)
+PARAMS = {
+    'mu': (0.0, float('inf'), 'mass ratio m0/m'),
+    'omega': (0.0, float('inf'), 'diameter ratio sigma0/sigma'),
+    'phi': (0.0, 0.6, 'solid volume fraction (2.9)'),
+    'tex': (0.0, float('inf'), 'reduced bath temperature T_ex* (2.20)'),
 }
+#: input name -> valid interval; a round bracket excludes that end
+INTERVALS = {'mu': '(0.0, inf)', 'omega': '(0.0, inf)', 'phi': '(0.0, 0.6)', 'tex': '(0.0, inf)'}
+#: output key -> meaning (equation labels of the paper)
+OUTPUTS = {
+    'D0_1_lorentz': 'D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine: leading term as mu -> 0',
+    'D0_2_lorentz': 'D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> 0',
+    'D_1_lorentz': 'D*, reduced mutual diffusion coefficient (4.8), 1st Sonine: leading term as mu -> 0',
+    'D_2_lorentz': 'D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> 0',
+    'DT_1_lorentz': 'D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine: leading term as mu -> 0',
+    'DT_2_lorentz': 'D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> 0',
+    'DU_1_lorentz': 'D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine: leading term as mu -> 0',
+    'DU_2_lorentz': 'D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine: leading term as mu -> 0',
+    'D0_1_brownian': 'D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine: leading term as mu -> oo',
+    'D0_2_brownian': 'D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> oo',
+    'D_1_brownian': 'D*, reduced mutual diffusion coefficient (4.8), 1st Sonine: leading term as mu -> oo',
+    'D_2_brownian': 'D*, reduced mutual diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> oo',
+    'DT_1_brownian': 'D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine: leading term as mu -> oo',
+    'DT_2_brownian': 'D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine: leading term as mu -> oo',
+    'DU_1_brownian': 'D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine: leading term as mu -> oo',
+    'DU_2_brownian': 'D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine: leading term as mu -> oo',
+}
+OUTPUT_KEYS = tuple(OUTPUTS)
 
 
 def evaluate(mu, omega, phi, tex):
@@ -58,7 +79,7 @@ def evaluate(mu, omega, phi, tex):
     is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
     (``_runtime.CHUNK`` points).
     """
-    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'phi': phi, 'tex': tex})
+    _args, _shape = _prepare(PARAMS, INTERVALS, {'mu': mu, 'omega': omega, 'phi': phi, 'tex': tex})
     return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'phi', 'tex')], _shape, OUTPUT_KEYS)
 
 
@@ -111,83 +132,3 @@ def _block(mu, omega, phi, tex):
         'DU_1_brownian': -3*R*lambda_*mu/(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega),
         'DU_2_brownian': -3*R*lambda_*mu*(2*numpy.sqrt(numpy.pi)*R*chi0*(omega + 1)**2 + 3*R0*lambda_*omega)/(4*numpy.pi*R**2*chi0**2*((omega + 1)*(omega + 1)*(omega + 1)*(omega + 1)) + 12*numpy.sqrt(numpy.pi)*R*R0*chi0*lambda_*omega*(omega + 1)**2 + 9*R0**2*lambda_**2*omega**2),
     }
-
-
-def D0_1_lorentz(mu, omega, phi, tex):
-    """Output ``D0_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D0_1_lorentz']
-
-
-def D0_2_lorentz(mu, omega, phi, tex):
-    """Output ``D0_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D0_2_lorentz']
-
-
-def D_1_lorentz(mu, omega, phi, tex):
-    """Output ``D_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D_1_lorentz']
-
-
-def D_2_lorentz(mu, omega, phi, tex):
-    """Output ``D_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D_2_lorentz']
-
-
-def DT_1_lorentz(mu, omega, phi, tex):
-    """Output ``DT_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DT_1_lorentz']
-
-
-def DT_2_lorentz(mu, omega, phi, tex):
-    """Output ``DT_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DT_2_lorentz']
-
-
-def DU_1_lorentz(mu, omega, phi, tex):
-    """Output ``DU_1_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DU_1_lorentz']
-
-
-def DU_2_lorentz(mu, omega, phi, tex):
-    """Output ``DU_2_lorentz`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DU_2_lorentz']
-
-
-def D0_1_brownian(mu, omega, phi, tex):
-    """Output ``D0_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D0_1_brownian']
-
-
-def D0_2_brownian(mu, omega, phi, tex):
-    """Output ``D0_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D0_2_brownian']
-
-
-def D_1_brownian(mu, omega, phi, tex):
-    """Output ``D_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D_1_brownian']
-
-
-def D_2_brownian(mu, omega, phi, tex):
-    """Output ``D_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['D_2_brownian']
-
-
-def DT_1_brownian(mu, omega, phi, tex):
-    """Output ``DT_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DT_1_brownian']
-
-
-def DT_2_brownian(mu, omega, phi, tex):
-    """Output ``DT_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DT_2_brownian']
-
-
-def DU_1_brownian(mu, omega, phi, tex):
-    """Output ``DU_1_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DU_1_brownian']
-
-
-def DU_2_brownian(mu, omega, phi, tex):
-    """Output ``DU_2_brownian`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, phi, tex)['DU_2_brownian']

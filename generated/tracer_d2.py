@@ -1,6 +1,6 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "tracer_d2" with SymPy 1.14.0.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "tracer_d2" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 
@@ -11,7 +11,7 @@ at hand; see ``disk_closure``).  Inputs ``lam``, ``lam0``: the reduced drags lam
 lambda0 (gamma* = lam theta^(-1/2), gamma0* = lam0 theta^(-1/2)); R(phi) is not known for
 disks.  Contact values: Henderson (chi), Jenkins-Mancini tracer limit (chi0).
 
-Inputs (valid ranges):
+Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
 
 * ``mu`` in (0.0, inf): mass ratio m0/m
 * ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
@@ -21,33 +21,33 @@ Inputs (valid ranges):
 * ``lam`` in (0.0, inf): lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))
 * ``lam0`` in (0.0, inf): lambda0 of 3.10b, the tracer's reduced drag at theta = 1 (gamma0* = lambda0 theta^(-1/2))
 
-Outputs of :func:`evaluate` (dict of float64 arrays):
+Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays):
 
-* ``theta``
-* ``tau0``
-* ``gamma``
-* ``gamma0``
-* ``zeta``
-* ``zeta0``
-* ``nu1``
-* ``nu2``
-* ``nu3``
-* ``nu4``
-* ``nu5``
-* ``nu6``
-* ``D0_1``
-* ``D0_2``
-* ``DT_1``
-* ``DT_2``
-* ``DU_1``
-* ``DU_2``
-* ``relax_ratio``
-* ``detT_1``
-* ``detT_2``
-* ``det0_2``
-* ``decay_1``
-* ``decay_2``
-* ``pstar``
+* ``theta``: theta = T/T_ex, granular temperature over bath temperature (2.18)
+* ``tau0``: tau0 = T0/T, tracer over granular temperature (2.29)
+* ``gamma``: gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)
+* ``gamma0``: gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)
+* ``zeta``: zeta*, reduced cooling rate of the grains (2.17)
+* ``zeta0``: zeta0*, reduced cooling rate of the tracer (2.25, 2.27)
+* ``nu1``: nu1*, reduced collision frequency (b3)
+* ``nu2``: nu2*, reduced collision frequency (b4)
+* ``nu3``: nu3*, reduced collision frequency (b5)
+* ``nu4``: nu4*, reduced collision frequency (b11)
+* ``nu5``: nu5*, reduced collision frequency (b12)
+* ``nu6``: nu6*, reduced collision frequency (b13)
+* ``D0_1``: D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine
+* ``D0_2``: D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine
+* ``DT_1``: D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine
+* ``DT_2``: D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine
+* ``DU_1``: D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine
+* ``DU_2``: D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine
+* ``relax_ratio``: C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 (docs/resonance.md)
+* ``detT_1``: nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)
+* ``detT_2``: determinant of the 2x2 D^T* Sonine system (b15)
+* ``det0_2``: determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)
+* ``decay_1``: tracer-mode decay rate per k^2 (6.7), 1st Sonine
+* ``decay_2``: tracer-mode decay rate per k^2 (6.7), 2nd Sonine
+* ``pstar``: p*, reduced pressure (3.15)
 """
 
 import numpy
@@ -55,19 +55,49 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_d2'
-OUTPUT_KEYS = ('theta', 'tau0', 'gamma', 'gamma0', 'zeta', 'zeta0', 'nu1', 'nu2', 'nu3', 'nu4', 'nu5', 'nu6', 'D0_1', 'D0_2', 'DT_1', 'DT_2', 'DU_1', 'DU_2', 'relax_ratio', 'detT_1', 'detT_2', 'det0_2', 'decay_1', 'decay_2', 'pstar')
 OPERATION_COUNT = 630  # SymPy count_ops of the emitted steps
 
-#: name -> (lo, hi, lo_open, hi_open, interval text)
-_PARAMS = {
-    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
-    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
-    'phi': (0.0, 0.8, True, True, '(0.0, 0.8)'),
-    'lam': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'lam0': (0.0, float('inf'), True, True, '(0.0, inf)'),
+#: input name -> (low, high, meaning)
+PARAMS = {
+    'mu': (0.0, float('inf'), 'mass ratio m0/m'),
+    'omega': (0.0, float('inf'), 'diameter ratio sigma0/sigma'),
+    'alpha': (0.0, 1.0, 'grain-grain coefficient of restitution'),
+    'alpha0': (0.0, 1.0, 'tracer-grain coefficient of restitution'),
+    'phi': (0.0, 0.8, 'solid area fraction (2.9, d = 2); the contact values diverge at 1'),
+    'lam': (0.0, float('inf'), 'lambda of 2.20, the reduced drag at theta = 1 (gamma* = lambda theta^(-1/2))'),
+    'lam0': (0.0, float('inf'), "lambda0 of 3.10b, the tracer's reduced drag at theta = 1 (gamma0* = lambda0 theta^(-1/2))"),
 }
+#: input name -> valid interval; a round bracket excludes that end
+INTERVALS = {'mu': '(0.0, inf)', 'omega': '(0.0, inf)', 'alpha': '(0.0, 1.0]', 'alpha0': '(0.0, 1.0]', 'phi': '(0.0, 0.8)', 'lam': '(0.0, inf)', 'lam0': '(0.0, inf)'}
+#: output key -> meaning (equation labels of the paper)
+OUTPUTS = {
+    'theta': 'theta = T/T_ex, granular temperature over bath temperature (2.18)',
+    'tau0': 'tau0 = T0/T, tracer over granular temperature (2.29)',
+    'gamma': 'gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)',
+    'gamma0': 'gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)',
+    'zeta': 'zeta*, reduced cooling rate of the grains (2.17)',
+    'zeta0': 'zeta0*, reduced cooling rate of the tracer (2.25, 2.27)',
+    'nu1': 'nu1*, reduced collision frequency (b3)',
+    'nu2': 'nu2*, reduced collision frequency (b4)',
+    'nu3': 'nu3*, reduced collision frequency (b5)',
+    'nu4': 'nu4*, reduced collision frequency (b11)',
+    'nu5': 'nu5*, reduced collision frequency (b12)',
+    'nu6': 'nu6*, reduced collision frequency (b13)',
+    'D0_1': 'D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine',
+    'D0_2': 'D0*, reduced tracer diffusion coefficient (4.8), 2nd Sonine',
+    'DT_1': 'D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine',
+    'DT_2': 'D^T*, reduced thermal diffusion coefficient (4.8), 2nd Sonine',
+    'DU_1': 'D_U*, reduced velocity diffusion coefficient (4.9), 1st Sonine',
+    'DU_2': 'D_U*, reduced velocity diffusion coefficient (4.9), 2nd Sonine',
+    'relax_ratio': 'C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 (docs/resonance.md)',
+    'detT_1': 'nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)',
+    'detT_2': 'determinant of the 2x2 D^T* Sonine system (b15)',
+    'det0_2': 'determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)',
+    'decay_1': 'tracer-mode decay rate per k^2 (6.7), 1st Sonine',
+    'decay_2': 'tracer-mode decay rate per k^2 (6.7), 2nd Sonine',
+    'pstar': 'p*, reduced pressure (3.15)',
+}
+OUTPUT_KEYS = tuple(OUTPUTS)
 
 
 def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
@@ -77,7 +107,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, lam, lam0):
     is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
     (``_runtime.CHUNK`` points).
     """
-    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'lam': lam, 'lam0': lam0})
+    _args, _shape = _prepare(PARAMS, INTERVALS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'lam': lam, 'lam0': lam0})
     return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'alpha', 'alpha0', 'phi', 'lam', 'lam0')], _shape, OUTPUT_KEYS)
 
 
@@ -103,7 +133,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     def _residual_u_theta(u_theta):
         _r1_0 = 3*u_theta**2
         return _h0_0 + _r1_0 + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
-    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps) + 0.0 * mu, guess=eps/(v_theta_guess*(v_theta_guess + 1)) + 0.0 * mu)
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps), guess=eps/(v_theta_guess*(v_theta_guess + 1)))
     theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
     _c1_0 = 1/numpy.sqrt(theta)
     gamma = _c1_0*lam
@@ -137,7 +167,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
         _r2_0 = numpy.sqrt(_h1_2 + tau0_m1)
         _r2_1 = _h1_3*tau0_m1 + one_m_alpha0
         return _h1_1*(_h1_0 + tau0_m1) + _h1_4*_r2_0*_r2_1, _h1_1 + _h1_5*_r2_0 + _h1_6*_r2_1/_r2_0
-    tau0_m1 = _monotone_newton(_residual_tau0_m1, tau0_m1_start + 0.0 * mu, guess=tau0_m1_guess + 0.0 * mu)
+    tau0_m1 = _monotone_newton(_residual_tau0_m1, tau0_m1_start, guess=tau0_m1_guess)
     tau0 = tau0_m1 + 1  # 2.29
     _c2_0 = numpy.sqrt(theta)
     _c2_1 = _c2_0**(-1.0)
@@ -247,128 +277,3 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
         'decay_2': decay_2,
         'pstar': pstar,
     }
-
-
-def theta(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``theta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['theta']
-
-
-def tau0(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['tau0']
-
-
-def gamma(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``gamma`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['gamma']
-
-
-def gamma0(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``gamma0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['gamma0']
-
-
-def zeta(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['zeta']
-
-
-def zeta0(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['zeta0']
-
-
-def nu1(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu1']
-
-
-def nu2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``nu2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu2']
-
-
-def nu3(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``nu3`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu3']
-
-
-def nu4(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``nu4`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu4']
-
-
-def nu5(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``nu5`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu5']
-
-
-def nu6(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``nu6`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['nu6']
-
-
-def D0_1(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['D0_1']
-
-
-def D0_2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``D0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['D0_2']
-
-
-def DT_1(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DT_1']
-
-
-def DT_2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``DT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DT_2']
-
-
-def DU_1(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``DU_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DU_1']
-
-
-def DU_2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``DU_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['DU_2']
-
-
-def relax_ratio(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``relax_ratio`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['relax_ratio']
-
-
-def detT_1(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['detT_1']
-
-
-def detT_2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``detT_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['detT_2']
-
-
-def det0_2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``det0_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['det0_2']
-
-
-def decay_1(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``decay_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['decay_1']
-
-
-def decay_2(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``decay_2`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['decay_2']
-
-
-def pstar(mu, omega, alpha, alpha0, phi, lam, lam0):
-    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi, lam, lam0)['pstar']

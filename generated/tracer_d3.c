@@ -1,7 +1,7 @@
 // ----------------------------------------------------------------------------
 // GENERATED FILE - DO NOT EDIT.
-// Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "tracer_d3" with SymPy 1.14.0.
-// Built on demand by sonine_gen.compiled (cached by the hash of this text).
+// Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "tracer_d3" with SymPy 1.14.0.
+// Built on demand by sonine_gen.runtime.compiled (cached by the hash of this text).
 // ----------------------------------------------------------------------------
 
 /*

@@ -1,6 +1,6 @@
 # ----------------------------------------------------------------------------
 # GENERATED FILE - DO NOT EDIT.
-# Produced by derivations/build.py (sonine_gen.codegen, sonine_gen.ccodegen, sonine_gen.sheet) from the scene "tracer_dry_d3" with SymPy 1.14.0.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "tracer_dry_d3" with SymPy 1.14.0.
 # Regenerate with `make`; CI fails when this file differs from a regeneration.
 # ----------------------------------------------------------------------------
 
@@ -12,7 +12,7 @@ acting on the unknowns (derivation: docs/dry_reference.md).  Outputs D0*[1], D*[
 D^T*[1] reduced as in 4.8-4.9, Lambda_1 + g* Lambda_g_1 of 8.3.  At alpha = alpha0 = 1 it
 is the elastic molecular mixture (the suspension scene with gamma* = gamma0* = 0).
 
-Inputs (valid ranges):
+Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
 
 * ``mu`` in (0.0, inf): mass ratio m0/m
 * ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
@@ -20,21 +20,21 @@ Inputs (valid ranges):
 * ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
 * ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
 
-Outputs of :func:`evaluate` (dict of float64 arrays):
+Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays):
 
-* ``tau0``
-* ``zeta``
-* ``zeta0``
-* ``nu1``
-* ``D0_1``
-* ``D_1``
-* ``DT_1``
-* ``Phi``
-* ``detT_1``
-* ``pstar``
-* ``xi``
-* ``Lambda_1``
-* ``Lambda_g_1``
+* ``tau0``: tau0 = T0/T, tracer over granular temperature (2.29)
+* ``zeta``: zeta*, reduced cooling rate of the grains (2.17)
+* ``zeta0``: zeta0*, reduced cooling rate of the tracer (2.25, 2.27)
+* ``nu1``: nu1*, reduced collision frequency (b3)
+* ``D0_1``: D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine
+* ``D_1``: D*, reduced mutual diffusion coefficient (4.8), 1st Sonine
+* ``DT_1``: D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine
+* ``Phi``: Phi, the coupling of D* to D^T* (b21)
+* ``detT_1``: nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)
+* ``pstar``: p*, reduced pressure (3.15)
+* ``xi``: xi = p* + phi dp*/dphi (Sec. VIII)
+* ``Lambda_1``: Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine
+* ``Lambda_g_1``: dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine
 """
 
 import numpy
@@ -42,17 +42,35 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'tracer_dry_d3'
-OUTPUT_KEYS = ('tau0', 'zeta', 'zeta0', 'nu1', 'D0_1', 'D_1', 'DT_1', 'Phi', 'detT_1', 'pstar', 'xi', 'Lambda_1', 'Lambda_g_1')
 OPERATION_COUNT = 429  # SymPy count_ops of the emitted steps
 
-#: name -> (lo, hi, lo_open, hi_open, interval text)
-_PARAMS = {
-    'mu': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'omega': (0.0, float('inf'), True, True, '(0.0, inf)'),
-    'alpha': (0.0, 1.0, True, False, '(0.0, 1.0]'),
-    'alpha0': (0.0, 1.0, True, False, '(0.0, 1.0]'),
-    'phi': (0.0, 0.6, True, True, '(0.0, 0.6)'),
+#: input name -> (low, high, meaning)
+PARAMS = {
+    'mu': (0.0, float('inf'), 'mass ratio m0/m'),
+    'omega': (0.0, float('inf'), 'diameter ratio sigma0/sigma'),
+    'alpha': (0.0, 1.0, 'grain-grain coefficient of restitution'),
+    'alpha0': (0.0, 1.0, 'tracer-grain coefficient of restitution'),
+    'phi': (0.0, 0.6, 'solid volume fraction (2.9)'),
 }
+#: input name -> valid interval; a round bracket excludes that end
+INTERVALS = {'mu': '(0.0, inf)', 'omega': '(0.0, inf)', 'alpha': '(0.0, 1.0]', 'alpha0': '(0.0, 1.0]', 'phi': '(0.0, 0.6)'}
+#: output key -> meaning (equation labels of the paper)
+OUTPUTS = {
+    'tau0': 'tau0 = T0/T, tracer over granular temperature (2.29)',
+    'zeta': 'zeta*, reduced cooling rate of the grains (2.17)',
+    'zeta0': 'zeta0*, reduced cooling rate of the tracer (2.25, 2.27)',
+    'nu1': 'nu1*, reduced collision frequency (b3)',
+    'D0_1': 'D0*, reduced tracer diffusion coefficient (4.8), 1st Sonine',
+    'D_1': 'D*, reduced mutual diffusion coefficient (4.8), 1st Sonine',
+    'DT_1': 'D^T*, reduced thermal diffusion coefficient (4.8), 1st Sonine',
+    'Phi': 'Phi, the coupling of D* to D^T* (b21)',
+    'detT_1': 'nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)',
+    'pstar': 'p*, reduced pressure (3.15)',
+    'xi': 'xi = p* + phi dp*/dphi (Sec. VIII)',
+    'Lambda_1': 'Lambda at g* = 0, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine',
+    'Lambda_g_1': 'dLambda/dg*, segregation factor Lambda = Lambda_k + g* Lambda_g_k (8.3), 1st Sonine',
+}
+OUTPUT_KEYS = tuple(OUTPUTS)
 
 
 def evaluate(mu, omega, alpha, alpha0, phi):
@@ -62,7 +80,7 @@ def evaluate(mu, omega, alpha, alpha0, phi):
     is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
     (``_runtime.CHUNK`` points).
     """
-    _args, _shape = _prepare(_PARAMS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi})
+    _args, _shape = _prepare(PARAMS, INTERVALS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi})
     return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'alpha', 'alpha0', 'phi')], _shape, OUTPUT_KEYS)
 
 
@@ -130,7 +148,7 @@ def _block(mu, omega, alpha, alpha0, phi):
         _r1_6 = _h0_4 + _r1_3*_r1_5
         _r1_7 = (1/(tau0*tau0))
         return _r1_6*tau0, _r1_6 + tau0*(_h0_7*_r1_3/_r1_4 + _h0_8*_r1_2/(_r1_1*(tau0*numpy.sqrt(tau0))) + _r1_1*_r1_5*(_h0_5*_r1_7 + _h0_6*_r1_7))
-    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(2*M0*((1/2)*alpha0 + 1/2)/(-M*((1/2)*alpha0 + 1/2) + 1), (9/16)*mu*zeta**2/(numpy.pi*M**2*chi0**2*(alpha0 + 1)**2*(((1/2)*omega + 1/2)*((1/2)*omega + 1/2)*((1/2)*omega + 1/2)*((1/2)*omega + 1/2))*(-M*((1/2)*alpha0 + 1/2) + 1)**2)) + 0.0 * mu)
+    tau0 = _monotone_newton(_residual_tau0, numpy.maximum(2*M0*((1/2)*alpha0 + 1/2)/(-M*((1/2)*alpha0 + 1/2) + 1), (9/16)*mu*zeta**2/(numpy.pi*M**2*chi0**2*(alpha0 + 1)**2*(((1/2)*omega + 1/2)*((1/2)*omega + 1/2)*((1/2)*omega + 1/2)*((1/2)*omega + 1/2))*(-M*((1/2)*alpha0 + 1/2) + 1)**2)))
     beta = mu/tau0  # 2.28
     _c1_0 = M*alpha0
     _c1_1 = M + _c1_0
@@ -177,68 +195,3 @@ def _block(mu, omega, alpha, alpha0, phi):
         'Lambda_1': Lambda_1,
         'Lambda_g_1': Lambda_g_1,
     }
-
-
-def tau0(mu, omega, alpha, alpha0, phi):
-    """Output ``tau0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['tau0']
-
-
-def zeta(mu, omega, alpha, alpha0, phi):
-    """Output ``zeta`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['zeta']
-
-
-def zeta0(mu, omega, alpha, alpha0, phi):
-    """Output ``zeta0`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['zeta0']
-
-
-def nu1(mu, omega, alpha, alpha0, phi):
-    """Output ``nu1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['nu1']
-
-
-def D0_1(mu, omega, alpha, alpha0, phi):
-    """Output ``D0_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['D0_1']
-
-
-def D_1(mu, omega, alpha, alpha0, phi):
-    """Output ``D_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['D_1']
-
-
-def DT_1(mu, omega, alpha, alpha0, phi):
-    """Output ``DT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['DT_1']
-
-
-def Phi(mu, omega, alpha, alpha0, phi):
-    """Output ``Phi`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['Phi']
-
-
-def detT_1(mu, omega, alpha, alpha0, phi):
-    """Output ``detT_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['detT_1']
-
-
-def pstar(mu, omega, alpha, alpha0, phi):
-    """Output ``pstar`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['pstar']
-
-
-def xi(mu, omega, alpha, alpha0, phi):
-    """Output ``xi`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['xi']
-
-
-def Lambda_1(mu, omega, alpha, alpha0, phi):
-    """Output ``Lambda_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['Lambda_1']
-
-
-def Lambda_g_1(mu, omega, alpha, alpha0, phi):
-    """Output ``Lambda_g_1`` of :func:`evaluate` (same arguments; computes all outputs)."""
-    return evaluate(mu, omega, alpha, alpha0, phi)['Lambda_g_1']

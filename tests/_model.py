@@ -1,15 +1,13 @@
 """Access to the symbolic model (derivations/model.py) from the tests."""
 
-import sys
 from functools import lru_cache
 from pathlib import Path
 
 import sympy as sp
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "derivations"))
+from derivations import model
 
-import model  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @lru_cache(maxsize=None)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sonine_gen.sweep import sample_box  # noqa: F401  (re-exported for the tests)
+from sonine_gen.runtime.sweep import sample_box  # noqa: F401  (re-exported for the tests)
 
 KEYS = (
     "theta", "tau0", "gamma", "gamma0", "zeta", "zeta0",

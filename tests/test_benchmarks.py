@@ -1,7 +1,6 @@
 """The benchmark script must not rot: `make bench` in a tiny configuration (no assertion on
 times, only that every contender ran and produced a positive time)."""
 
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -10,8 +9,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_bench_evaluate_runs_tiny(capsys):
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    import bench_evaluate
+    from benchmarks import bench_evaluate
 
     rows = bench_evaluate.main(["--points", "300", "--repeats", "1", "--mp-points", "1"])
     names = [n for n, _ in rows]

@@ -5,7 +5,7 @@ elementwise; each Newton iteration stops per element, and the root guesses are p
 import numpy as np
 
 from sonine_gen.generated import _runtime, segregation_d3, tracer_d3
-from sonine_gen.sweep import sample_box
+from sonine_gen.runtime.sweep import sample_box
 
 ARGS = ("mu", "omega", "alpha", "alpha0", "phi", "tex")
 

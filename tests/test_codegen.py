@@ -46,14 +46,14 @@ def test_runs_with_sympy_and_mpmath_unavailable():
 def test_header_names_the_producer(name):
     head = (GEN / name).read_text().splitlines()[:5]
     assert any("GENERATED FILE - DO NOT EDIT" in line for line in head)
-    assert any("derivations/build.py" in line and "SymPy" in line for line in head)
+    assert any("sonine_gen.build" in line and "SymPy" in line for line in head)
 
 
 def test_regeneration_is_deterministic_and_matches_committed(tmp_path):
     outs = []
     for i in range(2):
         out = tmp_path / f"run{i}"
-        res = subprocess.run([sys.executable, str(ROOT / "derivations" / "build.py"), "--out", str(out)],
+        res = subprocess.run([sys.executable, "-m", "sonine_gen.build", "--out", str(out)],
                              capture_output=True, text=True, env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": str(i + 1)})
         assert res.returncode == 0, res.stderr
         outs.append(out)

@@ -1,6 +1,6 @@
 """Collision frequencies, zeta0 and K0 moments against quadratures of their definitions.
 
-``sonine_gen.quadrature`` evaluates the defining integrals b3-b5, b11-b13, 2.25 and the
+``sonine_gen.validation.quadrature`` evaluates the defining integrals b3-b5, b11-b13, 2.25 and the
 K0 moments of b7b, b14 (and of K0[f] in b21, b22.2) with product Gauss rules that are
 exact for the polynomial test functions, so its error is rounding only (about 1e-14);
 the tolerance 1e-11 is far below any misprint (the one found, c10, is an O(1) change).
@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from sonine_gen.quadrature import Species, _dot, collision_frequencies, maxwellian_moment
+from sonine_gen.validation.quadrature import Species, _dot, collision_frequencies, maxwellian_moment
 
 import _printed as _p
 from _model import general, numeric_chain

@@ -1,4 +1,4 @@
-"""The compiled C evaluator (sonine_gen.ccodegen + sonine_gen.compiled) against the generated
+"""The compiled C evaluator (sonine_gen.engine.printers.c_module + sonine_gen.runtime.compiled) against the generated
 numpy modules of the same scenes.
 
 Both evaluate the same plan (the same CSE'd assignments in the same order, the same Newton
@@ -7,7 +7,7 @@ bit of ``pow`` (numpy's SIMD power against libm's) and hence of the roots.  So m
 are bit-identical, and the others differ by rounding perturbations amplified by the
 conditioning of each output: about 1e-16 relative where nothing cancels, more where an
 output is a small difference of large terms.  The error is therefore measured against the
-size of those terms for the outputs that can vanish (sonine_gen.accuracy for D^T*, D*, D_U*,
+size of those terms for the outputs that can vanish (sonine_gen.validation.accuracy for D^T*, D*, D_U*,
 zeta*, zeta0*; below for Lambda, detT_1, detT_2) and relative for the rest.  Tolerances:
 1e-12 away from the Delta_theta0 and D^T*[1] poles (sonine_gen.validity: worst seen 1.7e-13
 over 50 000 box points, typically 1e-14 per 500), 1e-11 everywhere, which is the tolerance of
@@ -19,13 +19,15 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from sonine_gen import ccodegen, compiled, validity
+from sonine_gen import validity
+from sonine_gen.engine.printers import c_module as ccodegen
+from sonine_gen.runtime import compiled
 from sonine_gen.generated import segregation_d3, tracer_d3
-from sonine_gen.scene import Def, Param, Root, Scene
-from sonine_gen.sweep import sample_box
+from sonine_gen.engine.scene import Def, Param, Root, Scene
+from sonine_gen.runtime.sweep import sample_box
 
 from _model import model
-from sonine_gen.accuracy import term_scale
+from sonine_gen.validation.accuracy import term_scale
 
 TOL_REGULAR = 1e-12
 TOL_POLES = 1e-11

@@ -7,10 +7,9 @@ import pytest
 import sonine_gen
 from sonine_gen.generated import tracer_d2
 
-from _model import ROOT  # noqa: F401  (derivations/ on the path)
-from sonine_gen.scene_mp import evaluate_scene
+from sonine_gen.validation.scene_mp import evaluate_scene
 
-import model
+from derivations import model
 
 
 @pytest.fixture(scope="module")

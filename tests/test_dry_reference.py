@@ -6,8 +6,8 @@ import pytest
 
 import sonine_gen
 from sonine_gen.generated import tracer_dry_d3 as dry
-from sonine_gen.reference import DRY_KEYS, reference_dry
-from sonine_gen.resonance import bisect
+from sonine_gen.validation.reference import DRY_KEYS, reference_dry
+from sonine_gen.runtime.resonance import bisect
 
 from conftest import sample_box
 

@@ -1,4 +1,4 @@
-"""DSMC of the homogeneous steady state (sonine_gen.dsmc): controls with exact answers, the
+"""DSMC of the homogeneous steady state (sonine_gen.simulation.dsmc): controls with exact answers, the
 collision frequencies, one inelastic point against the Maxwellian theory, reproducibility,
 checkpoints, dask ensembles and the CLI.  Small runs (seconds each); the validation
 campaign is `make dsmc` (docs/dsmc/)."""
@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import sonine_gen
-from sonine_gen import cli, dsmc
-
+from sonine_gen import cli
+from sonine_gen.simulation import dsmc
 SMALL = dict(n_grains=1000, n_tracers=1000)
 
 

@@ -1,20 +1,14 @@
 """Issue 7, item 2: the float64 generated code against the 50-digit reference on a coarse
 version of the stability maps (benchmarks/float64_maps.py, `make maps`): worst error of every
-output <= 1e-12 in the measure of sonine_gen.accuracy, including the points exactly at
+output <= 1e-12 in the measure of sonine_gen.validation.accuracy, including the points exactly at
 alpha = 1, mu = omega = 1 (and their neighbourhood down to 1e-12), phi = 1e-12 and the dilute
 scene (phi = 0 at fixed lambda)."""
 
-import sys
-from pathlib import Path
 
 import numpy as np
 
-from sonine_gen import accuracy
-
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-import float64_maps  # noqa: E402
+from sonine_gen.validation import accuracy
+from benchmarks import float64_maps
 
 TARGET = 1e-12
 

@@ -14,9 +14,8 @@ from functools import lru_cache
 import pytest
 import sympy as sp
 
-from _model import ROOT, model
-from sonine_gen import sheet
-
+from _model import ROOT, model  # noqa: F401
+from sonine_gen.engine.printers import latex_sheet as sheet
 GEN = ROOT / "generated"
 STEMS = [s[0] for s in model.SCENES]
 

@@ -12,8 +12,8 @@ import pytest
 import sonine_gen
 from sonine_gen.generated import tracer_d3, tracer_dilute_d3
 
-from sonine_gen import accuracy
-from sonine_gen.accuracy import error
+from sonine_gen.validation import accuracy
+from sonine_gen.validation.accuracy import error
 from conftest import EXTRA_KEYS, KEYS
 
 TOL = 1e-11

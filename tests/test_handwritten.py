@@ -5,26 +5,20 @@ benchmark box (bench_evaluate.sample).
 Both are float64 evaluations of the same corrected formulas written independently (one
 generated from the SymPy model, one typed from the LaTeX), so they must agree to rounding:
 1e-10, relative, and for the coefficients that can vanish (D^T*, D*, D_U*, zeta*, zeta0*)
-against their term scale (sonine_gen.accuracy).  The transcription solves 2.18 with the
+against their term scale (sonine_gen.validation.accuracy).  The transcription solves 2.18 with the
 paper's Cardano form 2.20.1-2.20.2, whose relative rounding error is ~1e-16/eps
 (eps = zeta*/(2 lambda)); on these points eps >= 1e-4, on 2e5 points it reaches 4e-10.
 """
 
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import sonine_gen
 
-from sonine_gen.accuracy import error
+from sonine_gen.validation.accuracy import error
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-import bench_evaluate  # noqa: E402
-import handwritten  # noqa: E402
+from benchmarks import bench_evaluate, handwritten
 
 TOL = 1e-10
 KEYS = ("theta", "tau0", "gamma", "gamma0", "zeta", "zeta0",

@@ -1,4 +1,4 @@
-"""N-th Sonine approximations of D0* (sonine_gen.higher_order).
+"""N-th Sonine approximations of D0* (sonine_gen.runtime.higher_order).
 
 Checks: orders 1 and 2 equal the closed forms of the generated module; the collision matrix
 equals the symbolic moment engine element by element at N = 3 (two points); elastic,
@@ -14,9 +14,9 @@ import pytest
 import sympy as sp
 
 import sonine_gen
-from sonine_gen import higher_order as H
-from sonine_gen.moments import Pair, d, pair_moment, sonine
-from sonine_gen.reference import chi0 as chi0_of
+from sonine_gen.runtime import higher_order as H
+from sonine_gen.engine.moments import Pair, d, pair_moment, sonine
+from sonine_gen.validation.reference import chi0 as chi0_of
 
 POINTS = [
     dict(mu=0.5, omega=0.5 ** (1 / 3), alpha=0.9, alpha0=0.6, phi=0.2, tex=1.0),
@@ -98,7 +98,7 @@ def test_evaluate_order_keys_and_validation():
 
 def test_float64_orders_against_exact_engine_at_N8():
     """D0*[1..8] by float64 quadrature against the exact moment engine solved at 40 digits
-    (sonine_gen.higher_order.d0_orders_mp): agreement to 1e-12 (measured: ~1e-14)."""
+    (sonine_gen.runtime.higher_order.d0_orders_mp): agreement to 1e-12 (measured: ~1e-14)."""
     p = POINTS[0]
     g = sonine_gen.evaluate(**p)
     st = dict(mu=p["mu"], omega=p["omega"], alpha0=p["alpha0"], tau0=float(g["tau0"]), theta=float(g["theta"]),

@@ -1,8 +1,8 @@
-"""Limit scenes (sonine_gen.limits): numerical identity of the generated limit modules with
+"""Limit scenes (sonine_gen.engine.limits): numerical identity of the generated limit modules with
 their parent, classical results, and what a limit makes equal or zero.
 
 (The paper's closed forms are proved symbolically on these scenes in test_paper_closed_forms,
-through derivations/limits_table.py.)
+through reports/limits_table.py.)
 """
 
 import numpy as np
@@ -13,9 +13,8 @@ import sonine_gen
 from sonine_gen.generated import limits_dilute_elastic_d3 as EL
 from sonine_gen.generated import limits_dilute_equivalent_d3 as EQ
 
-from _model import ROOT  # noqa: F401
 
-import model
+from derivations import model
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +47,7 @@ def test_limit_modules_match_their_parent():
         # exact zeros here (D^T*, D_U*, Lambda = 0 for equal particles): absolute tolerance
         atol = 1e-12 if k.startswith(("DT", "DU", "Lambda")) else 1e-13 * np.abs(e["D0_1"]).max()
         assert np.allclose(c[k], e[k], rtol=1e-11, atol=atol), (k, c[k], e[k])
-    assert set(EL._PARAMS) == {"mu", "omega", "lam"} and set(EQ._PARAMS) == {"alpha", "lam"}
+    assert set(EL.PARAMS) == {"mu", "omega", "lam"} and set(EQ.PARAMS) == {"alpha", "lam"}
 
 
 def test_elastic_bath_free_classical_results():
@@ -99,13 +98,13 @@ def test_elastic_limit_keeps_delta_theta_finite():
     names = {s.name.name for s in scene.steps}
     assert "Delta_theta0" in names and "u_theta" not in names and "tau0" not in names
     from sonine_gen.generated import limits_elastic_d3 as FE
-    from sonine_gen.reference import reference
+    from sonine_gen.validation.reference import reference
 
     v = reference(mu=3, omega=2, alpha=1, alpha0=1, phi=0.2, tex=0.5, internals=True)
     d = float(v["Delta_theta0"])
     assert np.isfinite(d) and abs(d) > 1e-3
     # the same finite value from the simplified limit scene (DT*[1] depends on it)
-    assert np.isclose(float(FE.DT_1(mu=3.0, omega=2.0, phi=0.2, tex=0.5)), float(v["DT_1"]), rtol=1e-12)
+    assert np.isclose(float(FE.evaluate(mu=3.0, omega=2.0, phi=0.2, tex=0.5)["DT_1"]), float(v["DT_1"]), rtol=1e-12)
 
 
 @pytest.mark.parametrize("suffix,mus,rate", [("lorentz", (1e-2, 1e-6), 30), ("brownian", (1e2, 1e6), 3000)])

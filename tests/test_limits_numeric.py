@@ -15,9 +15,8 @@ import numpy as np
 import pytest
 
 import sonine_gen
-from sonine_gen import reference as ref_mod
-
-from sonine_gen.accuracy import term_scale
+from sonine_gen.validation import reference as ref_mod
+from sonine_gen.validation.accuracy import term_scale
 
 SQPI = math.sqrt(math.pi)
 
@@ -35,7 +34,7 @@ def test_mechanically_equivalent():
         assert np.max(np.abs(out[f"DT_{k}"])) <= 1e-13
         assert np.max(np.abs(out[f"DU_{k}"])) <= 1e-13
         assert np.max(np.abs(out[f"D0_{k}"] + out[f"D_{k}"]) / np.abs(out[f"D0_{k}"])) <= 1e-13
-        # Relative to the size of the terms that cancel (sonine_gen.accuracy) D^T* is zero to
+        # Relative to the size of the terms that cancel (sonine_gen.validation.accuracy) D^T* is zero to
         # ~1e-11 only: Delta_theta0 amplifies the rounding of tau0 by 1/(theta^-1 - 1) when
         # the bath dominates (gamma* ~ 1e5 here).  Bound it, so that a regression shows.
         assert np.max(np.abs(out[f"DT_{k}"]) / term_scale(f"DT_{k}", out, mu_pstar)) <= 1e-10

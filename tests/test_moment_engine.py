@@ -1,4 +1,4 @@
-"""The collision-moment engine (sonine_gen.moments) in general dimension d.
+"""The collision-moment engine (sonine_gen.engine.moments) in general dimension d.
 
 * unit tests with known answers: normalisation, collision rate, the energy moment
   (zeta0 of 2.25 has the closed form 2.27), the elastic loss of momentum;
@@ -14,10 +14,9 @@ import pytest
 import sympy as sp
 
 import _printed as P
-from _model import ROOT  # noqa: F401  (puts derivations/ on the path)
 
-import collision as C
-from sonine_gen.moments import Pair, Vec, angular, d, maxwell_moment, pair_moment, radial, v2
+from derivations import collision as C
+from sonine_gen.engine.moments import Pair, Vec, angular, d, maxwell_moment, pair_moment, radial, v2
 
 
 def _points(n, seed):
@@ -106,6 +105,6 @@ def test_k0_terms_equal_b7b_b14_b22():
 
 def test_vector_algebra():
     a, b = Vec(G=sp.Integer(2), g=sp.Integer(1)), Vec(s=sp.Integer(3))
-    from sonine_gen.moments import w, x, y, r, g2
+    from sonine_gen.engine.moments import w, x, y, r, g2
     assert sp.expand((a.dot(b)) - (6 * y + 3 * w)) == 0
     assert sp.expand(a.sq() - (4 * r + 4 * x + g2)) == 0

@@ -1,18 +1,16 @@
 """The paper's limiting closed forms, read from its LaTeX source, against the model.
 
-The same check as `make limits` (derivations/limits_table.py), one test per label.  The two
+The same check as `make limits` (reports/limits_table.py), one test per label.  The two
 known errata are asserted as such: the printed form must fail and the corrected one (a
 patch of the LaTeX source, docs/errata.md) must pass.
 """
 
 import pytest
 
-from _model import ROOT  # noqa: F401  (derivations/ on the path)
 
-import limits_table as LT
-import model
-from sonine_gen import paper
-
+from reports import limits_table as LT
+from derivations import model
+from sonine_gen.validation import paper
 EXPECTED = {"4.14.2": "ERRATUM E8", "4.18": "ERRATUM E4"}
 
 

@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 
 import sonine_gen
-from sonine_gen import cli, resonance
-from sonine_gen.reference import reference
+from sonine_gen import cli
+from sonine_gen.runtime import resonance
+from sonine_gen.validation.reference import reference
 
 from conftest import sample_box
 

@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 
 import sonine_gen
-from sonine_gen import cli, segregate as seg
+from sonine_gen import cli
+from sonine_gen.runtime import segregate as seg
 from sonine_gen.generated import tracer_dilute_d3
-from sonine_gen.reference import lam_of, reference
-from sonine_gen.resonance import bisect
+from sonine_gen.validation.reference import lam_of, reference
+from sonine_gen.runtime.resonance import bisect
 
 from conftest import sample_box
 
@@ -175,7 +176,7 @@ def test_segregation_scene_against_the_reference():
     and tolerance as the general scene (tests/test_generated_vs_reference.py)."""
     from sonine_gen.generated import segregation_d3
 
-    from sonine_gen.accuracy import error
+    from sonine_gen.validation.accuracy import error
 
     p = sample_box(60, seed=21)
     got = segregation_d3.evaluate(**p)

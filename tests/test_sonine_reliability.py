@@ -1,4 +1,4 @@
-"""`make reliability` (derivations/sonine_reliability.py) in a tiny configuration: the paper's
+"""`make reliability` (reports/sonine_reliability.py) in a tiny configuration: the paper's
 points and the mass-ratio scan at N_MAX = 6, four box points, no DSMC rerun, no timing of the
 shipped N-th order path (about 15 s).
 
@@ -16,12 +16,11 @@ import math
 import numpy as np
 import pytest
 
-from _model import ROOT  # noqa: F401  (derivations/ on the path)
 
 import sonine_gen
-import sonine_reliability as R
-from sonine_gen import higher_order as H
-
+from _model import ROOT
+from reports import sonine_reliability as R
+from sonine_gen.runtime import higher_order as H
 N_MAX = 6
 
 

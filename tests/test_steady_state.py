@@ -13,8 +13,7 @@ import pytest
 import sympy as sp
 
 import sonine_gen
-from sonine_gen import reference as ref_mod
-
+from sonine_gen.validation import reference as ref_mod
 from _model import general
 
 

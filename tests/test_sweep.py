@@ -5,7 +5,7 @@ import pytest
 
 import sonine_gen
 from sonine_gen.generated import tracer_dry_d3
-from sonine_gen.sweep import sweep
+from sonine_gen.runtime.sweep import sweep
 
 pytest.importorskip("dask")
 

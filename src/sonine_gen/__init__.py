@@ -3,16 +3,16 @@
 The fast path is generated code: ``sonine_gen.generated.tracer_d3`` (general scene, inputs
 mu, omega, alpha, alpha0, phi, tex) and ``sonine_gen.generated.tracer_dilute_d3`` (dilute
 scene, inputs mu, omega, alpha, alpha0, lam).  Both import only numpy.
-:mod:`sonine_gen.reference` is the independent mpmath evaluator.
+:mod:`sonine_gen.validation.reference` is the independent mpmath evaluator.
 """
 
 import numpy as np
 
-from .generated import tracer_d3 as _general
-from .generated import tracer_d2 as _disks
-from .generated import tracer_dilute_d3 as _dilute
-from .resonance import mask_affected, validity
-from .segregate import marginal_curve, segregation
+from sonine_gen.generated import tracer_d3 as _general
+from sonine_gen.generated import tracer_d2 as _disks
+from sonine_gen.generated import tracer_dilute_d3 as _dilute
+from sonine_gen.runtime.resonance import mask_affected, validity
+from sonine_gen.runtime.segregate import marginal_curve, segregation
 
 __version__ = "0.1.0"
 OUTPUT_KEYS = _general.OUTPUT_KEYS
@@ -31,7 +31,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
     (docs/resonance.md).  ``Lambda_k + g* Lambda_g_k`` is the segregation factor 8.3.
 
     ``order`` = N > 2 adds ``D0_3 .. D0_N`` and ``DU_3 .. DU_N``, the higher Sonine
-    approximations of :mod:`sonine_gen.higher_order` (quadrature of the matrix elements,
+    approximations of :mod:`sonine_gen.runtime.higher_order` (quadrature of the matrix elements,
     about 0.5 s per point at N = 4 and 6 s at N = 8; D^T and D stop at N = 2 because the
     host's distribution is known only to second Sonine order).
     """
@@ -42,8 +42,8 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
         raise ValueError(f"order must be an integer in [1, 12], got {order!r}")
     if order < 2:
         return {k: v for k, v in out.items() if not k.endswith("_2")}
-    from . import higher_order
-    from .reference import chi0 as chi0_of
+    from sonine_gen.runtime import higher_order
+    from sonine_gen.validation.reference import chi0 as chi0_of
 
     shape = out["tau0"].shape
     arrays = {k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in
@@ -79,7 +79,7 @@ def evaluate_dry(mu, omega, alpha, alpha0, phi):
     """The dry granular mixture (no gas phase; homogeneous cooling state), first Sonine:
     ``tau0, zeta, zeta0, nu1, D0_1, D_1, DT_1, Phi, detT_1, pstar, xi, Lambda_1, Lambda_g_1``
     (:mod:`sonine_gen.generated.tracer_dry_d3`, docs/dry_reference.md)."""
-    from .generated import tracer_dry_d3
+    from sonine_gen.generated import tracer_dry_d3
 
     return tracer_dry_d3.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
 

@@ -6,7 +6,7 @@
   first and second Sonine, with the BNE/RBNE regime (``--dry``: no gas phase);
 * ``sonine-gen phase-diagram``: the marginal curve Lambda = 0 in the (sigma0/sigma, m0/m)
   plane as CSV (zeros by branch, and the poles that are not marginal points) and a figure;
-* ``sonine-gen dsmc``: a DSMC run of the homogeneous steady state (``sonine_gen.dsmc``),
+* ``sonine-gen dsmc``: a DSMC run of the homogeneous steady state (``sonine_gen.simulation.dsmc``),
   the measured theta, tau0, D0* with errors next to the theory (first, second Sonine).
 
 Defaults are the system of the paper's Figs. 1-4 (mu = 4, omega = 2, phi = 0.1,
@@ -87,7 +87,7 @@ def _parser() -> argparse.ArgumentParser:
     ds = sub.add_parser("dsmc", help="DSMC of the homogeneous steady state against the theory")
     for k, v in DEFAULTS.items():
         ds.add_argument(f"--{k}", type=float, default=v, help=f"(default {v})")
-    from .dsmc import Config
+    from sonine_gen.simulation.dsmc import Config
 
     c0 = Config()
     ds.add_argument("--n-grains", type=int, default=c0.n_grains)
@@ -103,8 +103,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _dsmc(args) -> int:
-    from . import dsmc
-
+    from sonine_gen.simulation import dsmc
     p = dsmc.Params(**{k: getattr(args, k) for k in DEFAULTS})
     c = dsmc.Config(n_grains=args.n_grains, n_tracers=args.n_tracers, dt=args.dt, n_blocks=args.blocks,
                     block=args.block, seed=args.seed)
@@ -128,14 +127,14 @@ def _dsmc(args) -> int:
 
 
 def _segregation(args) -> int:
-    from .segregate import segregation
+    from sonine_gen.runtime.segregate import segregation
 
     params = {k: getattr(args, k) for k in DEFAULTS}
     ref = "dry" if args.dry else "suspension"
     res = segregation(**params, g=args.g, reference=ref)
     values = {k: (v.item() if hasattr(v, "item") else v) for k, v in res.items()}
     if not args.dry and not bool(res["valid"]):
-        from .resonance import warnings
+        from sonine_gen.runtime.resonance import warnings
 
         for msg in warnings({"relax_ratio": res["relax_ratio"], "detT_1": res["detT_1"]}):
             print(f"sonine-gen: warning: {msg}", file=sys.stderr)
@@ -152,7 +151,7 @@ def _segregation(args) -> int:
 def _phase_diagram(args) -> int:
     import numpy as np
 
-    from .segregate import marginal_curve
+    from sonine_gen.runtime.segregate import marginal_curve
 
     if args.n_omega < 2:
         raise ValueError(f"--n-omega must be >= 2, got {args.n_omega}")
@@ -166,7 +165,7 @@ def _phase_diagram(args) -> int:
     print(f"{len(curve.zeros)} marginal points in {len(set(curve.zeros[:, 0]))} branches, "
           f"{len(curve.poles)} poles -> {args.csv}")
     if args.figure:
-        from .figures import plot_marginal
+        from sonine_gen.runtime.figures import plot_marginal
 
         plot_marginal(curve, args.figure)
         print(f"figure -> {args.figure}")
@@ -197,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     values = {k: float(v) for k, v in out.items()}
     if "relax_ratio" in out:
-        from .resonance import warnings
+        from sonine_gen.runtime.resonance import warnings
 
         for msg in warnings(out):
             print(f"sonine-gen: warning: {msg}", file=sys.stderr)

@@ -1,0 +1,1 @@
+"""Benchmarks (``make bench``, ``make maps``, ``make accuracy``): ``python -m benchmarks.<name>``."""

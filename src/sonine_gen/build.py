@@ -1,0 +1,68 @@
+"""Regenerate everything under generated/ from the scenes of :mod:`derivations.scenes`.
+
+Run by `make` (``python -m sonine_gen.build``).  The driver that joins the two sides: it
+imports the physics (``derivations``) and the engine's printers, nothing else.  Output is
+byte-for-byte reproducible: SymPy iterates sets in hash order, so the script re-executes
+itself with PYTHONHASHSEED=0 unless a seed is set explicitly (the determinism test sets two
+different ones and compares); files are written atomically and only when their content changes.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+if "PYTHONHASHSEED" not in os.environ:  # deterministic set iteration inside SymPy
+    os.environ["PYTHONHASHSEED"] = "0"
+    os.execv(sys.executable, [sys.executable, "-m", "sonine_gen.build", *sys.argv[1:]])
+
+from pathlib import Path  # noqa: E402
+
+import sympy  # noqa: E402
+from tqdm import tqdm  # noqa: E402
+
+from derivations import model  # noqa: E402
+from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+PRODUCER = "sonine_gen.build (sonine_gen.engine.printers)"
+#: scenes that also get a C source for the optional compiled backend (docs/performance.md)
+C_SCENES = ("tracer_d3", "segregation_d3", "tracer_dilute_d3")
+INIT = '''"""Generated evaluators (see sonine_gen/build.py). Import only numpy."""
+'''
+
+
+def write(path: Path, text: str) -> bool:
+    if path.exists() and path.read_text() == text:
+        return False
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+    return True
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder (default generated/)")
+    out = ap.parse_args(argv).out
+    out.mkdir(parents=True, exist_ok=True)
+    changed = [write(out / "__init__.py", INIT), write(out / "_runtime.py", numpy_module.runtime_module(PRODUCER))]
+    sh = latex_sheet.Sheet()
+    for name, make_scene, title in tqdm(model.SCENES, desc="scenes", unit="scene"):
+        scene = make_scene()
+        changed.append(write(out / f"{name}.py", numpy_module.numpy_module(scene, PRODUCER)))
+        if name in C_SCENES:  # the optional compiled backend (sonine_gen.runtime.compiled), same plan
+            changed.append(write(out / f"{name}.c", c_module.c_source(scene, PRODUCER)))
+        head = numpy_module.HEADER.format(producer=PRODUCER, scene=name, sympy_version=sympy.__version__)
+        tex = latex_sheet.tex_comment(head) + sh.section(scene, title)
+        changed.append(write(out / f"{name}.tex", tex))
+    head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
+    changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in model.SCENES], head)))
+    print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,285 @@
+"""Maxwellian-weighted collision moments in general dimension d, in closed form.
+
+For two Maxwellians (tracer: mass m0, temperature T0; host: m, T) and polynomial test
+functions this module returns, as SymPy expressions with the dimension ``d`` a symbol,
+
+    J-moment:  int dV1 dV2 dsigma Theta(s.g)(s.g) f0M(V1) fM(V2) F(V1, V2, V1', s)
+    with F = P(V1) Q(V2) [psi(V1') - psi(V1)]         (weak form of J0, 3.10)
+    K-moment:  F = P(V1) Q(V2) s.[psi(V1) - psi(V1')]  (weak form of K0, 3.16)
+
+(see ``sonine_gen.validation.quadrature`` for the weak forms), without numerical integration:
+
+1. vectors are linear combinations of the weighted centre of mass G, the relative velocity
+   g and the unit vector s (``Vec``); with V1 = G + (a/A) g, V2 = G - (a0/A) g and
+   V1' = V1 - M(1+alpha0)(s.g) s, every integrand is a polynomial in the dot products
+   r = G.G, x = G.g, y = G.s, g2 = g.g, w = g.s (s.s = 1), because the two Gaussians
+   exp(-a0 V1^2 - a V2^2) = exp(-A G^2 - b g^2) factorise (a0 = m0/2T0, a = m/2T,
+   A = a0 + a, b = a0 a / A);
+2. the isotropic Gaussian average over G uses the generating function
+   int d^dG exp(-A G^2 + J.G) = (pi/A)^(d/2) exp(J^2/4A) with J = t1 g + t2 s, and
+   (-d/dA)^m for powers of G^2 (Wick's theorem, d symbolic);
+3. the angular integral int ds Theta(c) c^j = pi^((d-1)/2) Gamma((j+1)/2)/Gamma((j+d)/2),
+   c = s.g/|g|;
+4. the radial moment int d^dg exp(-b g^2) g^n = Omega_d Gamma((n+d)/2) / (2 b^((n+d)/2)).
+
+Single-species moments (Fokker-Planck terms, source terms) are item 4 alone.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache, reduce
+
+import sympy as sp
+
+d = sp.Symbol("d", positive=True)
+
+# invariants of (G, g, s)
+r, x, y, g2, w = sp.symbols("_r _x _y _g2 _w", real=True)
+_BASIS = ("G", "g", "s")
+_GRAM = {
+    ("G", "G"): r, ("G", "g"): x, ("G", "s"): y,
+    ("g", "g"): g2, ("g", "s"): w, ("s", "s"): sp.Integer(1),
+}
+
+
+def _gram(i, j):
+    return _GRAM.get((i, j), _GRAM.get((j, i)))
+
+
+@dataclass(frozen=True)
+class Vec:
+    """A vector sum_i c_i e_i over the basis (G, g, s) with scalar (SymPy) coefficients."""
+
+    G: sp.Expr = sp.Integer(0)
+    g: sp.Expr = sp.Integer(0)
+    s: sp.Expr = sp.Integer(0)
+
+    def coeffs(self):
+        return {"G": self.G, "g": self.g, "s": self.s}
+
+    def __add__(self, o):
+        return Vec(self.G + o.G, self.g + o.g, self.s + o.s)
+
+    def __sub__(self, o):
+        return Vec(self.G - o.G, self.g - o.g, self.s - o.s)
+
+    def __mul__(self, k):
+        return Vec(k * self.G, k * self.g, k * self.s)
+
+    __rmul__ = __mul__
+
+    def dot(self, o) -> sp.Expr:
+        a, b = self.coeffs(), o.coeffs()
+        return sp.expand(sum(a[i] * b[j] * _gram(i, j) for i in _BASIS for j in _BASIS))
+
+    def sq(self) -> sp.Expr:
+        return self.dot(self)
+
+
+S_HAT = Vec(s=sp.Integer(1))
+
+
+@dataclass(frozen=True)
+class Pair:
+    """The colliding pair: tracer (mass ``m0``, temperature ``T0``) and host (``m``, ``T``),
+    reduced mass fraction ``M`` = m/(m+m0) and restitution ``alpha0``."""
+
+    m0: sp.Expr
+    T0: sp.Expr
+    m: sp.Expr
+    T: sp.Expr
+    alpha0: sp.Expr
+
+    @property
+    def a0(self):
+        return self.m0 / (2 * self.T0)
+
+    @property
+    def a(self):
+        return self.m / (2 * self.T)
+
+    @property
+    def A(self):
+        return self.a0 + self.a
+
+    @property
+    def b(self):
+        return self.a0 * self.a / self.A
+
+    @property
+    def M(self):
+        return self.m / (self.m + self.m0)
+
+    def velocities(self):
+        """(V1, V2, V1') in the (G, g, s) basis; V1' is the post-collisional tracer velocity."""
+        V1 = Vec(G=sp.Integer(1), g=self.a / self.A)
+        V2 = Vec(G=sp.Integer(1), g=-self.a0 / self.A)
+        V1p = V1 - S_HAT * (self.M * (1 + self.alpha0) * w)
+        return V1, V2, V1p
+
+
+def _rising(p, m):
+    return reduce(lambda acc, i: acc * (p + i), range(m), sp.Integer(1))
+
+
+@lru_cache(maxsize=None)
+def _wick_terms(k: int, l_: int) -> tuple:
+    """k! l! [t1^k t2^l] exp((t1^2 g2 + 2 t1 t2 w + t2^2)/(4A)) as ((i, j, n, c), ...):
+    terms c g2^i w^j (4A)^0 with the power A^-n, n = (k+l)/2 (Wick's theorem for
+    <(G.g)^k (G.s)^l>)."""
+    if (k + l_) % 2:
+        return ()
+    n = (k + l_) // 2
+    out = []
+    for j in range(min(k, l_) + 1):
+        if (k - j) % 2 or (l_ - j) % 2:
+            continue
+        i, h = (k - j) // 2, (l_ - j) // 2
+        c = sp.factorial(k) * sp.factorial(l_) * sp.Integer(2) ** j / (
+            4**n * sp.factorial(i) * sp.factorial(j) * sp.factorial(h))
+        out.append((i, j, n, sp.Rational(c)))
+    return tuple(out)
+
+
+def _gauss_G(poly: sp.Poly, A) -> sp.Expr:
+    """int d^dG exp(-A G^2) * poly(r, x, y; g2, w) as an expression in g2, w:
+    (pi/A)^(d/2) A^-n from the generating function, then (-d/dA)^m for r^m = (G^2)^m."""
+    out = 0
+    for (m_, k, l_), coeff in poly.terms():
+        for i, j, n, c in _wick_terms(k, l_):
+            p = d / 2 + n
+            out += coeff * c * g2**i * w**j * sp.pi ** (d / 2) * _rising(p, m_) * A ** (-p - m_)
+    return out
+
+
+def angular(j) -> sp.Expr:
+    """int d sigma Theta(c) c^j over the unit sphere in d dimensions."""
+    return sp.pi ** ((d - 1) / 2) * sp.gamma(sp.Rational(j + 1, 2)) / sp.gamma((j + d) / 2)
+
+
+def solid_angle() -> sp.Expr:
+    return 2 * sp.pi ** (d / 2) / sp.gamma(d / 2)
+
+
+def radial(n, b) -> sp.Expr:
+    """int d^dg exp(-b g^2) |g|^n."""
+    return solid_angle() * sp.gamma((n + d) / 2) / (2 * b ** ((n + d) / 2))
+
+
+_K1, _K2, _Q, _A, _B = sp.symbols("_k1 _k2 _q _A _B", positive=True)
+
+
+def pair_moment(integrand, pair: Pair, numeric: bool = False) -> sp.Expr:
+    """Closed form of the J- or K-moment (module docstring) with unit densities, chi0 = 1
+    and sbar = 1 (multiply by n0 n chi0 sbar^(d-1) resp. sbar^d).
+
+    ``integrand(V1, V2, V1p, s)`` receives :class:`Vec` objects and returns a scalar
+    polynomial in their dot products (use ``Vec.dot``).  The kinematic coefficients
+    a/A, a0/A, M(1+alpha0) and the Gaussian parameters A, b enter as plain symbols while
+    the polynomial is expanded (fast sparse arithmetic) and are substituted at the end.
+    With ``numeric`` (all pair parameters are numbers) they enter as numbers from the start,
+    which keeps high-order Sonine moments cheap."""
+    k1, k2, q = (_K1, _K2, _Q) if not numeric else (pair.a / pair.A, pair.a0 / pair.A, pair.M * (1 + pair.alpha0))
+    V1 = Vec(G=sp.Integer(1), g=k1)
+    V2 = Vec(G=sp.Integer(1), g=-k2)
+    V1p = V1 - S_HAT * (q * w)
+    F = sp.Poly(integrand(V1, V2, V1p, S_HAT) * w, r, x, y)  # the weight (s.g); Theta below
+    after_G = sp.Poly(sp.expand(_gauss_G(F, _A)), g2, w)
+    total = 0
+    for (i, j), coeff in after_G.terms():
+        total += coeff * angular(j) * radial(2 * i + j, _B)
+    total *= (pair.a0 / sp.pi) ** (d / 2) * (pair.a / sp.pi) ** (d / 2)
+    return total.xreplace({_K1: pair.a / pair.A, _K2: pair.a0 / pair.A, _Q: pair.M * (1 + pair.alpha0),
+                           _A: pair.A, _B: pair.b})
+
+
+def maxwell_moment(f, a) -> sp.Expr:
+    """int d^dV (a/pi)^(d/2) exp(-a V^2) f(V^2) for a polynomial f in v2 = V^2
+    (``f`` is a SymPy polynomial expression in the symbol ``v2``)."""
+    total = 0
+    for (k,), c in sp.Poly(sp.expand(f), v2).terms():
+        total += c * radial(2 * k, a)
+    return sp.expand(total * (a / sp.pi) ** (d / 2))
+
+
+v2 = sp.Symbol("_v2", positive=True)
+
+
+def sonine(k: int, xarg) -> sp.Expr:
+    """Generalised Laguerre (Sonine) polynomial L_k^(d/2)(xarg), the basis of the vector
+    unknowns f0M L_k(m0 V^2/2T0) V."""
+    return sp.expand(sum((-1) ** j * sp.expand_func(sp.binomial(k + d / 2, k - j)) * xarg**j / sp.factorial(j)
+                         for j in range(k + 1)))
+
+
+def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40):
+    """J_kl = int L_k(x1) V1 . J0[f0M L_l V, fM] (unit densities, chi0 = sbar = 1, m = T = 1,
+    m0 = mu, T0 = tau0, x = m0 V^2/2T0) for k, l < N, as an mpmath matrix at ``dps`` digits.
+
+    The same three steps as :func:`pair_moment`, but with the parameters as exact rationals
+    and the polynomial held in a sparse ring over QQ (``sympy.polys.rings``), which keeps
+    N = 8 (polynomials of degree 32 in five invariants) to seconds.  Used as the
+    high-precision reference of the N-th Sonine approximation."""
+    import mpmath as mp
+    from sympy.polys.domains import QQ
+    from sympy.polys.rings import ring
+
+    R_, r_, x_, y_, g2_, w_ = ring("r,x,y,g2,w", QQ)
+    mu, tau0, alpha0 = (sp.Rational(v) for v in (mu, tau0, alpha0))
+    a0, a = mu / (2 * tau0), sp.Rational(1, 2)
+    A, b = a0 + a, a0 * a / (a0 + a)
+    k1, q = QQ.convert(a / A), QQ.convert((1 + alpha0) / (1 + mu))
+    v1sq = r_ + 2 * k1 * x_ + k1**2 * g2_
+    v1s = y_ + k1 * w_  # V1 . s
+    dot = v1sq - q * w_ * v1s  # V1 . V1'
+    v1psq = v1sq - 2 * q * w_ * v1s + q**2 * w_**2
+    xs = sp.Symbol("xs")
+    coeffs = [[QQ.convert(c) for c in reversed(sp.Poly(sonine(k, xs).subs(d, dim), xs).all_coeffs())] for k in range(N)]
+
+    def horner(cs, X):
+        acc = R_(0)
+        for c in reversed(cs):
+            acc = acc * X + c
+        return acc
+
+    a0q = QQ.convert(a0)
+    L1 = [horner(cs, a0q * v1sq) for cs in coeffs]
+    L1p = [horner(cs, a0q * v1psq) for cs in coeffs]
+    with mp.workdps(dps):
+        def mpq(v):
+            return mp.mpf(int(sp.Rational(v).p)) / int(sp.Rational(v).q)
+
+        Am, bm, D = mpq(A), mpq(b), mp.mpf(dim)
+        gcache, acache = {}, {}
+
+        def gauss(m_, k, l_):  # int d^dG exp(-A G^2) r^m x^k y^l -> {(i, j): coefficient of g2^i w^j}
+            key = (m_, k, l_)
+            if key not in gcache:
+                out = {}
+                for i, j, n, c in _wick_terms(k, l_):
+                    p = D / 2 + n
+                    out[(i, j)] = out.get((i, j), 0) + mpq(c) * mp.pi ** (D / 2) * mp.rf(p, m_) * Am ** (-p - m_)
+                gcache[key] = out
+            return gcache[key]
+
+        def angrad(i, j):  # angular(j) * radial(2i + j, b)
+            if (i, j) not in acache:
+                n = 2 * i + j
+                omega_d = 2 * mp.pi ** (D / 2) / mp.gamma(D / 2)
+                acache[(i, j)] = (mp.pi ** ((D - 1) / 2) * mp.gamma(mp.mpf(j + 1) / 2) / mp.gamma((j + D) / 2)
+                                  * omega_d * mp.gamma((n + D) / 2) / (2 * bm ** ((n + D) / 2)))
+            return acache[(i, j)]
+
+        norm = (mpq(a0) / mp.pi) ** (D / 2) * (mpq(a) / mp.pi) ** (D / 2)
+        J = mp.matrix(N, N)
+        for k in range(N):
+            for l_ in range(N):
+                F = L1[l_] * (L1p[k] * dot - L1[k] * v1sq) * w_
+                tot = mp.mpf(0)
+                for (em, ek, el, eg, ew), c in F.items():
+                    cm = mp.mpf(int(c.numerator)) / int(c.denominator)
+                    for (i, j), gc in gauss(em, ek, el).items():
+                        tot += cm * gc * angrad(eg + i, ew + j)
+                J[k, l_] = tot * norm
+        return J

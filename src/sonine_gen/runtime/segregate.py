@@ -1,0 +1,298 @@
+"""Thermal-diffusion segregation of the intruder (Sec. VIII): Lambda of 8.3 and its
+marginal curves Lambda = 0 in the (sigma0/sigma, m0/m) plane.
+
+Lambda = [xi D^T* - (D0* + D*)(g* + p*)] / (xi D0*)  (8.3), with p* of 3.15,
+xi = p* + phi dp*/dphi, and g* = rho g / (n dT/dz) of 8.2 (negative when gravity and the
+thermal gradient are parallel, as in the paper).  Lambda > 0: the intruder rises towards
+the cold plate (BNE); Lambda < 0: it sinks towards the hot plate (RBNE).  The generated
+scenes give Lambda = Lambda_k + g* Lambda_g_k, so every g* costs one evaluation; for
+|g*| -> oo the sign of Lambda is that of g* Lambda_g_k, and Lambda = 0 becomes D0* + D* = 0.
+
+``reference="dry"`` uses the dry granular mixture (no gas phase, homogeneous cooling state,
+first Sonine; docs/dry_reference.md): the dashed lines of the paper's Figs. 13-17.
+
+The marginal-curve tracer works on Lambda times the quantities that vanish at its poles --
+relax_ratio - 1 (the Delta_theta0 resonance, docs/resonance.md) and the D^T* determinant --
+which is continuous and has the zeros of Lambda and no others: a zero that hugs a pole (as
+next to the resonance) is not lost in the same grid cell as the pole.  Every sign change of
+it along m0/m, for each sigma0/sigma, is bracketed and bisected (all brackets at once,
+vectorised, in ln m0/m, to rounding level), and each located point is confirmed as a zero
+of 8.4 (relative residual <= 1e-10).  The poles are located the same way as the sign
+changes of the denominators and reported separately: they are not marginal curves.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: a converged bracket is a zero of Lambda when the terms of 8.4 cancel to this (relative)
+ZERO_TOL = 1e-10
+
+
+def _module(reference: str, order=None):
+    """The scene behind ``reference``; for first-Sonine work on the suspension the
+    segregation scene (the general one pruned to what Lambda_1 needs, about half the cost)."""
+    from sonine_gen.generated import segregation_d3, tracer_d3, tracer_dry_d3
+
+    if reference not in ("suspension", "dry"):
+        raise ValueError(f"reference must be 'suspension' or 'dry', got {reference!r}")
+    if reference == "dry":
+        return tracer_dry_d3
+    return segregation_d3 if order == 1 else tracer_d3
+
+
+def _check_g(g):
+    g = np.asarray(g, dtype=float)
+    if np.isnan(g).any():
+        raise ValueError("g must be a real number (g* of 8.2) or +-inf, got NaN")
+    return g
+
+
+def _orders(reference: str):
+    return (1, 2) if reference == "suspension" else (1,)
+
+
+def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", order=None):
+    """The outputs of the scene behind ``reference`` (tex is not used by the dry one);
+    ``order=1`` may return only the first-Sonine outputs."""
+    mod = _module(reference, order)
+    kw = dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+    if reference == "suspension":
+        if tex is None:
+            raise ValueError("tex (T_ex* > 0) is required for reference='suspension'")
+        kw["tex"] = tex
+    return mod.evaluate(**kw)
+
+
+def _terms(out: dict, g, order: int):
+    """The two terms of 8.4, xi D^T* and (D0* + D*)(g* + p*), for finite g*."""
+    D0, D, DT = out[f"D0_{order}"], out[f"D_{order}"], out[f"DT_{order}"]
+    return out["xi"] * DT, (D0 + D) * (g + out["pstar"])
+
+
+def combine(out: dict, g, order: int):
+    """(Lambda, relative residual of 8.4) at g* from the outputs of a scene.  For infinite
+    g* the first entry is sign(g*) Lambda_g (same sign as Lambda) and the residual that of
+    D0* + D* = 0."""
+    g = _check_g(g)
+    L, Lg = out[f"Lambda_{order}"], out[f"Lambda_g_{order}"]
+    D0, D = out[f"D0_{order}"], out[f"D_{order}"]
+    inf = np.isinf(g)
+    gf = np.where(inf, 0.0, g)
+    with np.errstate(invalid="ignore", over="ignore"):
+        lam = np.where(inf, np.sign(g) * Lg, L + gf * Lg)
+        t1, t2 = _terms(out, gf, order)
+        res = np.where(inf, np.abs(D0 + D) / (np.abs(D0) + np.abs(D)), np.abs(t1 - t2) / (np.abs(t1) + np.abs(t2)))
+    return lam, res
+
+
+def _negligible(out: dict, g, order: int):
+    """Both terms of 8.4 at rounding level of their natural size xi D0* (g* + p*): Lambda = 0
+    identically (mechanically equivalent particles), so the relative residual is noise."""
+    g = np.asarray(g, dtype=float)
+    D0, D = out[f"D0_{order}"], out[f"D_{order}"]
+    if np.isinf(g).any():
+        return np.abs(D0 + D) <= 1e-12 * np.abs(D0)
+    t1, t2 = _terms(out, g, order)
+    return np.abs(t1) + np.abs(t2) <= 1e-12 * np.abs(out["xi"] * D0) * (np.abs(g) + out["pstar"])
+
+
+def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension") -> dict:
+    """Segregation factor Lambda (8.3) at g* = ``g`` (broadcasting; ``g=0``: no gravity,
+    ``g=-inf``: gravity only).  Returns ``Lambda_1``, ``Lambda_2`` (first and second Sonine;
+    the dry reference has only ``Lambda_1``), ``regime_1``, ``regime_2`` ("BNE" for
+    Lambda > 0, "RBNE" for Lambda < 0, "none" at Lambda = 0) and, for the suspension,
+    ``relax_ratio``, ``detT_1`` and ``valid`` (False near the Delta_theta0 pole, for
+    relax_ratio < 1 or detT_1 <= 0, where Lambda is not meaningful:
+    :func:`sonine_gen.validity`; the same rule as the marginal curves, so for |g*| -> oo
+    the D^T* conditions count only where Phi != 0).  For infinite g the
+    Lambda entries are +-inf with the sign of the limit."""
+    g = _check_g(g)
+    out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference)
+    res = {}
+    for k in _orders(reference):
+        lam, _ = combine(out, g, k)
+        with np.errstate(invalid="ignore"):  # 0 * inf where Lambda_g = 0 (equivalent tracer): Lambda = 0
+            lam = np.where(np.isinf(g) & (lam != 0), np.sign(lam) * np.inf, lam)
+        res[f"Lambda_{k}"] = lam
+        res[f"regime_{k}"] = np.where(lam > 0, "BNE", np.where(lam < 0, "RBNE", "none"))
+    if reference == "suspension":
+        res["relax_ratio"], res["detT_1"] = out["relax_ratio"], out["detT_1"]
+        res["valid"] = np.broadcast_to(_valid(out, g), np.shape(res["Lambda_1"]))
+    return res
+
+
+@dataclass
+class MarginalCurve:
+    """Result of :func:`marginal_curve`: ``zeros`` rows (branch, sigma0/sigma, m0/m,
+    relative residual of 8.4, valid: 1 where Lambda is meaningful there), ``poles`` rows (sigma0/sigma, m0/m, cause) with cause
+    "resonance" (relax_ratio = 1) or "determinant" (another pole of D^T*, D*)."""
+
+    zeros: np.ndarray
+    poles: list
+    params: dict
+    #: sign changes of the regularised Lambda whose residual did not confirm a zero (0 expected)
+    unconfirmed: int = 0
+
+    def csv(self) -> str:
+        lines = ["kind,branch,omega,mu,residual,valid,cause"]
+        lines += [f"zero,{int(b)},{o:.17g},{m:.17g},{r:.3e},{int(v)}," for b, o, m, r, v in self.zeros]
+        lines += [f"pole,,{o:.17g},{m:.17g},,,{c}" for o, m, c in self.poles]
+        return "\n".join(lines) + "\n"
+
+
+def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, reference="suspension",
+                   mu_range=(0.05, 50.0), n_mu=400, iterations=64) -> MarginalCurve:
+    """Every point of Lambda = 0 (8.4) on the lines sigma0/sigma = const of ``omega``, for
+    m0/m in ``mu_range`` (log grid of ``n_mu`` points), classified as described in the
+    module docstring; zeros are linked into branches by continuity in ln m0/m."""
+    if order not in _orders(reference):
+        raise ValueError(f"order must be one of {_orders(reference)} for reference={reference!r}, got {order!r}")
+    lo_mu, hi_mu = mu_range
+    if not 0 < lo_mu < hi_mu:
+        raise ValueError(f"mu_range must satisfy 0 < lo < hi, got {mu_range!r}")
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    mu = np.geomspace(lo_mu, hi_mu, n_mu)
+    O, Mu = np.meshgrid(omega, mu, indexing="ij")
+    def lam_at(om, m):
+        out = evaluate(m, om, alpha, alpha0, phi, tex, reference=reference, order=order)
+        lam, res = combine(out, g, order)
+        dens = _denominators(out, order)
+        # Lambda times the denominators that vanish at its poles: continuous, same zeros
+        return out, lam * np.prod(list(dens.values()), axis=0), lam, res, dens
+
+    out, F, _, _, dens = lam_at(O, Mu)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x, om = _bisect_sign_changes(lambda o, m: lam_at(o, m)[1], O, Mu, F, iterations)
+        zout, _, lam, res, _ = lam_at(om, x)
+        # a zero: the terms of 8.4 cancel; where both vanish (the mechanically equivalent
+        # point, Lambda = 0 identically) their residual is rounding noise over rounding noise
+        is_zero = (np.isfinite(res) & (res <= ZERO_TOL)) | _negligible(zout, g, order)
+        poles = []
+        for cause, den in dens.items():
+            px, po = _bisect_sign_changes(lambda o, m, c=cause: lam_at(o, m)[4][c], O, Mu, den, iterations)
+            poles += [(float(o_), float(m_), cause) for o_, m_ in zip(po, px)]
+    ok = _valid(zout, g)[is_zero]
+    zeros = _branches(om[is_zero], x[is_zero], np.c_[res[is_zero], ok])
+    params = dict(alpha=alpha, alpha0=alpha0, phi=phi, tex=tex, g=float(g), order=order, reference=reference)
+    return MarginalCurve(zeros, sorted(poles), params, unconfirmed=int((~is_zero).sum()))
+
+
+def _valid(out: dict, g) -> np.ndarray:
+    """Where Lambda at g* is meaningful: :func:`sonine_gen.validity` for the suspension; for
+    the dry mixture its D^T* conditions with nu1* - zeta* in place of detT_1.  For
+    |g*| -> oo Lambda involves D^T* only through Phi D^T* in D* (b21), so the D^T*
+    conditions matter only where Phi != 0 (not for elastic collisions)."""
+    from sonine_gen.runtime.resonance import determinant_masks, validity
+
+    near_det, fast_t = determinant_masks(out)
+    bad_det = near_det | fast_t
+    if np.isinf(g):
+        bad_det = bad_det & (np.asarray(out["Phi"]) != 0)
+    if "relax_ratio" in out:
+        v = validity(out)
+        return np.isfinite(out["relax_ratio"]) & ~v["near_resonance"] & ~v["slow_tracer"] & ~bad_det
+    return ~bad_det
+
+
+def _denominators(out: dict, order: int) -> dict:
+    """The quantities whose zeros are the poles of Lambda_k: relax_ratio - 1 (the
+    Delta_theta0 resonance; suspension only) and the D^T* determinant of order k."""
+    dens = {"determinant": out[f"detT_{order}"]}
+    if "relax_ratio" in out:
+        dens["resonance"] = out["relax_ratio"] - 1
+    return dens
+
+
+def _bisect_sign_changes(fun, O, Mu, f, iterations):
+    """Every sign change of ``f`` (on the grid O x Mu) along Mu, bisected in ln Mu all at
+    once; ``fun(omega, mu)`` evaluates f.  Returns (mu, omega) of the located points."""
+    s = np.sign(f)
+    i, j = np.nonzero(s[:, :-1] * s[:, 1:] < 0)
+    om = O[i, j]
+    a, b, fa = np.log(Mu[i, j]), np.log(Mu[i, j + 1]), f[i, j]
+    for _ in range(iterations):  # the sign change stays inside [a, b]
+        c = 0.5 * (a + b)
+        fc = fun(om, np.exp(c))
+        left = np.sign(fc) == np.sign(fa)
+        a, fa = np.where(left, c, a), np.where(left, fc, fa)
+        b = np.where(left, b, c)
+    return np.exp(0.5 * (a + b)), om
+
+
+def _branches(om, mu, res, jump=0.5):
+    """Order the zeros into branches of the curve Lambda = 0, following each from one
+    sigma0/sigma to the next.  A branch is a polyline with up to two open ends; an end is
+    continued by the nearest new zero (in ln m0/m, predicted linearly from its last two
+    points, within ``jump``).  Two adjacent new zeros that continue nothing are the arms of
+    a fold and start one branch with two ends; two adjacent ends (closer than ``jump``) that find no zero
+    close a fold (and join their branches).  Returns rows (branch, omega, mu, residual) in curve
+    order within each branch."""
+    from collections import deque
+
+    branches: list[deque] = []
+    ends: list[tuple[int, str]] = []  # (branch index, "front" | "back")
+
+    def tip(e):
+        b, side = e
+        pts = branches[b]
+        last, prev = (pts[0], pts[1] if len(pts) > 1 else None) if side == "front" else (
+            pts[-1], pts[-2] if len(pts) > 1 else None)
+        lm = np.log(last[2])
+        return lm if prev is None else 2 * lm - np.log(prev[2])
+
+    def add(e, row):
+        b, side = e
+        (branches[b].appendleft if side == "front" else branches[b].append)(row)
+
+    for o in np.unique(om):
+        sel = np.nonzero(om == o)[0]
+        new = [(om[k], mu[k], *res[k]) for k in sel[np.argsort(mu[sel])]]
+        lm = np.log([r[1] for r in new])
+        pairs = sorted((abs(tip(e) - v), i, j) for i, e in enumerate(ends) for j, v in enumerate(lm))
+        end_of, zero_of = {}, {}
+        for dist, i, j in pairs:
+            if dist < jump and i not in end_of and j not in zero_of:
+                end_of[i], zero_of[j] = j, i
+        kept = []
+        for i, e in enumerate(ends):
+            if i in end_of:
+                add(e, (0, *new[end_of[i]]))
+                kept.append((e, lm[end_of[i]]))
+        # ends that found no zero: adjacent pairs close a fold
+        lost = sorted((tip(e), e) for i, e in enumerate(ends) if i not in end_of)
+        matched_lm = [v for _, v in kept]
+        k = 0
+        while k < len(lost) - 1:
+            (t1, e1), (t2, e2) = lost[k], lost[k + 1]
+            if t2 - t1 < jump and not any(t1 < v < t2 for v in matched_lm) and e1[0] != e2[0]:
+                b1, b2 = e1[0], e2[0]
+                seq2 = list(branches[b2]) if e2[1] == "front" else list(reversed(branches[b2]))
+                if e1[1] == "back":
+                    branches[b1].extend(seq2)
+                else:
+                    branches[b1].extendleft(seq2)
+                other = ("back" if e2[1] == "front" else "front")
+                kept = [((b1, e1[1]) if ee == (b2, other) else ee, v) for ee, v in kept]
+                branches[b2] = deque()
+                k += 2
+            else:
+                k += 1
+        ends = [e for e, _ in kept]
+        # zeros that continue nothing: adjacent pairs are the two arms of a fold
+        free = [j for j in range(len(new)) if j not in zero_of]
+        k = 0
+        while k < len(free):
+            j = free[k]
+            if k + 1 < len(free) and free[k + 1] == j + 1 and lm[j + 1] - lm[j] < jump:
+                branches.append(deque([(0, *new[j]), (0, *new[j + 1])]))
+                ends += [(len(branches) - 1, "front"), (len(branches) - 1, "back")]
+                k += 2
+            else:
+                branches.append(deque([(0, *new[j])]))
+                ends.append((len(branches) - 1, "back"))
+                k += 1
+    rows = [(bid, *pt[1:]) for bid, pts in enumerate(b for b in branches if b) for pt in pts]
+    return np.array(rows, dtype=float).reshape(-1, 5)

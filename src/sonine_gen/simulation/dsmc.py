@@ -1,0 +1,463 @@
+"""DSMC of the Enskog-Lorentz homogeneous steady state (Sec. VI A of the paper): the toolkit's
+own ground truth for theta, tau0 and D0*.
+
+Model no more than the scene needs: the state is homogeneous, so there is no spatial grid
+and there are no walls.  N grains (mass m, diameter sigma, restitution alpha, contact value
+chi of 5.1) and N0 tracers (m0, sigma0, alpha0, chi0 of 5.2) at vanishing concentration:
+no tracer-tracer collisions, and a grain-tracer collision updates only the tracer.
+
+* Collisions: Bird's no-time-counter scheme with the Enskog rates.  Candidate pairs are
+  drawn uniformly with a unit vector sigma^ uniform on the sphere, and accepted with
+  probability (sigma^.g)_+ / g_max, g_max = max|v_i| + max|v_j| (an exact majorant); the
+  number of candidates per step is (N - 1)/2 n chi 4 pi sigma^2 g_max dt for grain pairs and
+  N0 n chi0 4 pi sigma-bar^2 g_max dt for tracer-grain pairs (fractions carried over).
+  Candidates that share a particle with an earlier one are deferred to a later round
+  within the step, so collisions act sequentially.
+* Bath (Fokker-Planck, 2.1 and 2.14b): the exact Ornstein-Uhlenbeck update
+  v -> e^(-gamma dt) v + sqrt(T_ex/m (1 - e^(-2 gamma dt))) xi, gamma = gamma_St R(phi)
+  for grains, gamma0 = gamma_St (sigma0 m/sigma m0) R0 for tracers (2.7-2.22).
+* Splitting: Strang, bath(dt/2) collisions(dt) bath(dt/2); positions advance with the
+  trapezoidal mean of the velocities before and after the step.
+
+Units: m = sigma = T_ex = 1, so gamma_St = 1/sqrt(T_ex*) and n sigma^3 = 6 phi/pi (d = 3).
+Time is reported in mean free times of the grains at T_ex, tau_c = 1/nu_gg(T_ex).
+
+Measurements, per block of length L (many velocity relaxation times) after a burn-in:
+theta = T/T_ex, tau0 = T0/T, the kurtosis excess a2 = (3/5)<v^4>/<v^2>^2 - 1 of both
+species, the collision frequency per particle of each pair type next to its Enskog value
+n chi pi sigma-bar^2 <|g|> (<|g|> over random pairs of the same run), and the reduced tracer
+diffusion coefficient D0* = m0 nu/(2 d T) dMSD/dt (4.8 with 5.5), from the Einstein
+relation (slope (MSD(L) - MSD(L/2))/(L/2), free of the ballistic offset) and from the
+Green-Kubo integral int_0^(L/2) <v0(0).v0(t)> dt = <v0(0).(r0(L/2) - r0(0))>.  Errors are
+standard errors over blocks (each block is many correlation times long, so blocks are
+nearly independent; ``replicas`` adds independent runs).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+D = 3
+
+
+@dataclass(frozen=True)
+class Params:
+    """A parameter point of the general scene (d = 3)."""
+
+    mu: float
+    omega: float
+    alpha: float
+    alpha0: float
+    phi: float
+    tex: float
+
+    def __post_init__(self):
+        checks = {"mu": (0, math.inf, True), "omega": (0, math.inf, True), "alpha": (0, 1, False),
+                  "alpha0": (0, 1, False), "phi": (0, 0.6, True), "tex": (0, math.inf, True)}
+        for k, (lo, hi, hi_open) in checks.items():
+            x = getattr(self, k)
+            if not (isinstance(x, (int, float)) and lo < x and (x < hi if hi_open else x <= hi)):
+                interval = f"({lo}, {'inf' if hi == math.inf else hi}{')' if hi_open else ']'}"
+                raise ValueError(f"{k} must lie in {interval}, got {x!r}")
+
+    def rates(self) -> dict:
+        """Density, contact values and friction coefficients in simulation units."""
+        from sonine_gen.validation.reference import R, R0, chi, chi0
+
+        n = 6 * self.phi / math.pi
+        g_st = 1 / math.sqrt(self.tex)
+        return {"n": n, "chi": float(chi(self.phi)), "chi0": float(chi0(self.phi, self.omega)),
+                "gamma": g_st * float(R(self.phi)),
+                "gamma0": g_st * self.omega / self.mu * float(R0(self.phi, self.omega)),
+                "sbar": (1 + self.omega) / 2, "M": 1 / (1 + self.mu)}
+
+
+@dataclass(frozen=True)
+class Config:
+    """Run length and resolution.  Times are in mean free times tau_c of the grains at T_ex."""
+
+    n_grains: int = 2000
+    n_tracers: int = 2000
+    dt: float = 0.02  # time step / tau_c
+    burn_in: float = 20.0  # / tau_c, and at least 10 bath / collision relaxation times
+    block: float = 0.0  # block length / tau_c; 0: 20 velocity relaxation times
+    n_blocks: int = 20
+    sample_every: int = 5  # steps between samples of T, T0, a2, <|g|>
+    seed: int = 1
+
+    def __post_init__(self):
+        for k in ("n_grains", "n_tracers", "n_blocks", "sample_every"):
+            if not (isinstance(getattr(self, k), int) and getattr(self, k) >= (2 if k == "n_grains" else 1)):
+                raise ValueError(f"{k} must be an integer >= {2 if k == 'n_grains' else 1}, got {getattr(self, k)!r}")
+        for k in ("dt", "burn_in"):
+            if not getattr(self, k) > 0:
+                raise ValueError(f"{k} must be > 0, got {getattr(self, k)!r}")
+        if not self.block >= 0:
+            raise ValueError(f"block must be >= 0 (0: automatic), got {self.block!r}")
+
+
+def code_version() -> str:
+    from sonine_gen import __version__
+    try:
+        rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(__file__).parent,
+                             capture_output=True, text=True, timeout=5).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        rev = ""
+    return f"{__version__}+{rev}" if rev else __version__
+
+
+class Simulation:
+    """One DSMC run; :meth:`advance` steps it, :meth:`run` does burn-in and blocks with
+    checkpoints."""
+
+    def __init__(self, params: Params, config: Config = Config()):
+        self.p, self.c = params, config
+        self.k = params.rates()
+        self.rng = np.random.default_rng(config.seed)
+        # tau_c: mean free time of a grain at T = T_ex (Maxwellian <|g|> = sqrt(16 T/(pi m)))
+        self.tau_c = 1 / (self.k["n"] * self.k["chi"] * math.pi * math.sqrt(16 / math.pi))
+        self.h = config.dt * self.tau_c
+        self.v = self.rng.standard_normal((config.n_grains, D))  # start at T = T_ex
+        self.v0 = self.rng.standard_normal((config.n_tracers, D)) / math.sqrt(params.mu)
+        self.r = np.zeros((config.n_grains, D))
+        self.r0 = np.zeros((config.n_tracers, D))
+        self.t = 0.0
+        self.carry = [0.0, 0.0]  # fractional candidate counts (grain pairs, tracer pairs)
+        self.n_coll = [0, 0]
+
+    # ------------------------------------------------------------------ dynamics
+    def _bath(self, h):
+        for v, g, m in ((self.v, self.k["gamma"], 1.0), (self.v0, self.k["gamma0"], self.p.mu)):
+            e = math.exp(-g * h)
+            v *= e
+            v += math.sqrt((1 - e * e) / m) * self.rng.standard_normal(v.shape)
+
+    def _unit_vectors(self, n):
+        s = self.rng.standard_normal((n, D))
+        return s / np.linalg.norm(s, axis=1, keepdims=True)
+
+    def _collide(self, h):
+        k, c = self.k, self.c
+        vmax = np.sqrt((self.v**2).sum(1).max())
+        # grain-grain
+        gmax = 2 * vmax
+        expect = (c.n_grains - 1) / 2 * k["n"] * k["chi"] * 4 * math.pi * gmax * h + self.carry[0]
+        m = int(expect)
+        self.carry[0] = expect - m
+        if m:
+            i = self.rng.integers(0, c.n_grains, m)
+            j = (i + self.rng.integers(1, c.n_grains, m)) % c.n_grains  # j != i
+            s = self._unit_vectors(m)
+            u = self.rng.random(m)
+            self.n_coll[0] += self._apply(i, j, s, u, gmax, grains=True)
+        # tracer-grain (only the tracer changes)
+        v0max = np.sqrt((self.v0**2).sum(1).max())
+        gmax0 = vmax + v0max
+        expect = c.n_tracers * k["n"] * k["chi0"] * 4 * math.pi * k["sbar"] ** 2 * gmax0 * h + self.carry[1]
+        m = int(expect)
+        self.carry[1] = expect - m
+        if m:
+            i = self.rng.integers(0, c.n_tracers, m)
+            j = self.rng.integers(0, c.n_grains, m)
+            s = self._unit_vectors(m)
+            u = self.rng.random(m)
+            self.n_coll[1] += self._apply(i, j, s, u, gmax0, grains=False)
+
+    def _apply(self, i, j, s, u, gmax, grains):
+        """Accept and perform candidates in rounds of particle-disjoint pairs (a candidate
+        that shares a particle with an earlier one waits for the next round)."""
+        done = 0
+        idx = np.arange(len(i))
+        while len(idx):
+            # grains: i and j share one index space, interleaved in candidate order so that the
+            # earliest waiting pair is always free; tracers: only the tracer i is changed
+            keys = np.column_stack([i[idx], j[idx]]).ravel() if grains else i[idx]
+            first = np.zeros(len(keys), bool)
+            first[np.unique(keys, return_index=True)[1]] = True
+            free = first.reshape(-1, 2).all(1) if grains else first
+            sel = idx[free]
+            a, b, ss = i[sel], j[sel], s[sel]
+            g = (self.v[a] if grains else self.v0[a]) - self.v[b]
+            sg = (ss * g).sum(1)
+            acc = sg > u[sel] * gmax  # probability (sigma^.g)_+ / g_max
+            a, b, ss, sg = a[acc], b[acc], ss[acc], sg[acc]
+            if grains:
+                dv = (0.5 * (1 + self.p.alpha) * sg)[:, None] * ss
+                self.v[a] -= dv
+                self.v[b] += dv
+            else:
+                self.v0[a] -= (self.k["M"] * (1 + self.p.alpha0) * sg)[:, None] * ss
+            done += int(acc.sum())
+            idx = idx[~free]
+        return done
+
+    def advance(self, steps: int):
+        h = self.h
+        for _ in range(steps):
+            v_old, v0_old = self.v.copy(), self.v0.copy()
+            self._bath(h / 2)
+            self._collide(h)
+            self._bath(h / 2)
+            self.r += 0.5 * h * (v_old + self.v)
+            self.r0 += 0.5 * h * (v0_old + self.v0)
+            self.t += h
+
+    def burn_in(self):
+        """Advance to the steady state: burn_in mean free times and at least 10 of the slowest
+        relaxation time (bath of either species, collisions)."""
+        relax = max(1 / self.k["gamma"], 1 / self.k["gamma0"], self.tau_c)
+        self.advance(int(math.ceil(max(self.c.burn_in * self.tau_c, 10 * relax) / self.h)))
+
+    # --------------------------------------------------------------- measurement
+    def _mean_g(self, pairs=2000):
+        """<|g|> over random grain pairs and random tracer-grain pairs."""
+        n, n0 = self.c.n_grains, self.c.n_tracers
+        i = self.rng.integers(0, n, pairs)
+        j = (i + self.rng.integers(1, n, pairs)) % n
+        i0, j0 = self.rng.integers(0, n0, pairs), self.rng.integers(0, n, pairs)
+        return (np.linalg.norm(self.v[i] - self.v[j], axis=1).mean(),
+                np.linalg.norm(self.v0[i0] - self.v[j0], axis=1).mean())
+
+    def block(self, length_steps: int) -> dict:
+        """One block: time averages and the displacement estimators of D0*."""
+        c = self.c
+        half = length_steps // 2
+        r0_start, v0_start = self.r0.copy(), self.v0.copy()
+        r_start = self.r.copy()
+        n_start = list(self.n_coll)
+        acc = {k: 0.0 for k in ("T", "T0", "v4", "v04", "g", "g0", "nu")}
+        samples = 0
+        for chunk in range(length_steps // c.sample_every):  # half is a multiple of sample_every
+            self.advance(c.sample_every)
+            if (chunk + 1) * c.sample_every == half:
+                dr0_half, dr_half = self.r0 - r0_start, self.r - r_start
+            v2, v02 = (self.v**2).sum(1), (self.v0**2).sum(1)
+            T, T0 = v2.mean() / D, self.p.mu * v02.mean() / D
+            acc["T"] += T
+            acc["T0"] += T0
+            acc["v4"] += (v2**2).mean() / v2.mean() ** 2
+            acc["v04"] += (v02**2).mean() / v02.mean() ** 2
+            g, g0 = self._mean_g()
+            acc["g"] += g
+            acc["g0"] += g0
+            acc["nu"] += self.k["n"] * math.sqrt(2 * T)  # nu of 4.10 (sigma = m = 1)
+            samples += 1
+        dur = length_steps * self.h
+        avg = {k: v / samples for k, v in acc.items()}
+        T = avg["T"]
+        dr0 = self.r0 - r0_start
+        slope0 = ((dr0**2).sum(1).mean() - (dr0_half**2).sum(1).mean()) / (dur - half * self.h)
+        gk0 = (v0_start * dr0_half).sum(1).mean()  # int_0^(L/2) <v0(0).v0(t)> dt
+        dr = self.r - r_start
+        slope = ((dr**2).sum(1).mean() - (dr_half**2).sum(1).mean()) / (dur - half * self.h)
+        nu = avg["nu"]
+        k = self.k
+        return {
+            "theta": T, "tau0": avg["T0"] / T,
+            "a2": D / (D + 2) * avg["v4"] - 1, "a2_0": D / (D + 2) * avg["v04"] - 1,
+            "D0_einstein": self.p.mu * nu * slope0 / (2 * D * T),
+            "D0_green_kubo": self.p.mu * nu * gk0 / (D * T),
+            "D_self_grains": nu * slope / (2 * D * T),  # reduced like D0* with m0 -> m
+            "nu_gg": 2 * (self.n_coll[0] - n_start[0]) / (c.n_grains * dur),
+            "nu_gg_enskog": k["n"] * k["chi"] * math.pi * avg["g"],
+            "nu_g0": (self.n_coll[1] - n_start[1]) / (c.n_tracers * dur),
+            "nu_g0_enskog": k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * avg["g0"],
+        }
+
+    # --------------------------------------------------------------- checkpoints
+    def state(self) -> dict:
+        return {"v": self.v, "v0": self.v0, "r": self.r, "r0": self.r0,
+                "scalars": np.array([self.t, *self.carry, *self.n_coll], dtype=float),
+                "rng": np.frombuffer(json.dumps(self.rng.bit_generator.state).encode(), dtype=np.uint8)}
+
+    def restore(self, st: dict):
+        self.v, self.v0, self.r, self.r0 = (np.array(st[k]) for k in ("v", "v0", "r", "r0"))
+        s = st["scalars"]
+        self.t, self.carry, self.n_coll = float(s[0]), [float(s[1]), float(s[2])], [int(s[3]), int(s[4])]
+        self.rng.bit_generator.state = json.loads(bytes(st["rng"]).decode())
+
+
+def _block_steps(sim: Simulation) -> int:
+    c = sim.c
+    if c.block > 0:
+        L = c.block * sim.tau_c
+    else:  # 20 velocity relaxation times (the slower of tracer and grains): the ballistic
+        # part of the MSD then biases the Einstein and Green-Kubo estimators by ~e^-10, and
+        # the error of D0* depends on the number of blocks, not on their length
+        k = sim.k
+        nu0 = k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * math.sqrt(8 / math.pi * (1 + 1 / sim.p.mu))
+        rate = min(nu0 * 2 * k["M"] + k["gamma0"], 1 / sim.tau_c + k["gamma"])
+        L = 20 / rate
+    unit = 2 * c.sample_every  # both halves of a block are whole numbers of sampling intervals
+    return unit * max(1, 2 * round(L / sim.h / 2) // unit)
+
+
+def run(params: Params, config: Config = Config(), *, checkpoint: str | os.PathLike | None = None,
+        progress: bool = True, stop_after: int | None = None) -> dict | None:
+    """Burn-in, then ``n_blocks`` blocks; returns the measurement record (JSON-ready).  With
+    ``checkpoint`` the state and the finished blocks are saved after every block, and a
+    run interrupted and called again with the same arguments resumes where it stopped
+    (same numbers as an uninterrupted run).  ``stop_after`` = k ends this call after k new
+    blocks (returns None if the run is not complete): a run split over time-limited jobs."""
+    from tqdm import tqdm
+
+    start = time.perf_counter()
+    sim = Simulation(params, config)
+    blocks: list[dict] = []
+    ck = Path(checkpoint) if checkpoint else None
+    meta = {"params": asdict(params), "config": asdict(config)}
+    burned = False
+    if ck and ck.exists():
+        with np.load(ck, allow_pickle=False) as z:
+            saved = json.loads(bytes(z["meta"]).decode())
+            if saved["params"] != meta["params"] or saved["config"] != meta["config"]:
+                raise ValueError(f"checkpoint {ck} belongs to another run: {saved['params']}, {saved['config']}")
+            sim.restore({k: z[k] for k in ("v", "v0", "r", "r0", "scalars", "rng")})
+            blocks = saved["blocks"]
+            burned = True
+    nb = _block_steps(sim)
+    if not burned:
+        sim.burn_in()
+    bar = tqdm(total=config.n_blocks, initial=len(blocks), desc="dsmc blocks", unit="block", disable=not progress)
+    new = 0
+    while len(blocks) < config.n_blocks:
+        if stop_after is not None and new >= stop_after:
+            bar.close()
+            return None
+        blocks.append(sim.block(nb))
+        new += 1
+        bar.update()
+        if ck:
+            tmp = ck.with_name(ck.name + ".tmp.npz")
+            m = dict(meta, blocks=blocks)
+            np.savez(tmp, meta=np.frombuffer(json.dumps(m).encode(), dtype=np.uint8), **sim.state())
+            os.replace(tmp, ck)
+    bar.close()
+    return summarize(params, config, blocks, wall=time.perf_counter() - start,
+                     extra={"block_length_tau_c": nb * config.dt, "steps_per_block": nb})
+
+
+def summarize(params: Params, config: Config, blocks: list[dict], wall: float = 0.0, extra=None) -> dict:
+    """Mean and standard error over blocks of every measured quantity, with the run's
+    parameters and the code version."""
+    out = {**asdict(params), "N": config.n_grains, "N0": config.n_tracers, "dt_tau_c": config.dt,
+           "seed": config.seed, "n_blocks": len(blocks), "wall_s": round(wall, 2), "code_version": code_version()}
+    out.update(extra or {})
+    for k in blocks[0]:
+        x = np.array([b[k] for b in blocks])
+        out[k] = float(x.mean())
+        out[f"{k}_err"] = float(x.std(ddof=1) / math.sqrt(len(x))) if len(x) > 1 else float("nan")
+    out["D0"], out["D0_err"] = out["D0_einstein"], out["D0_einstein_err"]
+    return out
+
+
+def compare(record: dict) -> dict:
+    """Theory (first and second Sonine, Maxwellian steady state) next to a DSMC record:
+    {quantity: (dsmc, err, theory_1, theory_2)} and relative deviations."""
+    import sonine_gen
+
+    th = sonine_gen.evaluate(**{k: record[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")})
+    rows = {
+        "theta": (record["theta"], record["theta_err"], float(th["theta"]), float(th["theta"])),
+        "tau0": (record["tau0"], record["tau0_err"], float(th["tau0"]), float(th["tau0"])),
+        "D0*": (record["D0"], record["D0_err"], float(th["D0_1"]), float(th["D0_2"])),
+    }
+    return rows
+
+
+def ensemble(points: list[tuple[Params, Config]], scheduler="processes", progress=True) -> list[dict]:
+    """Many runs through dask (``dask.delayed``, one task per run): the local scheduler here,
+    a cluster when a ``dask.distributed`` client is active."""
+    import dask
+
+    tasks = [dask.delayed(run)(p, c, progress=False) for p, c in points]
+    if progress:
+        from tqdm.dask import TqdmCallback
+
+        with TqdmCallback(desc="dsmc runs", unit="run"):
+            return list(dask.compute(*tasks, scheduler=scheduler))
+    return list(dask.compute(*tasks, scheduler=scheduler))
+
+
+def relaxation(params: Params, config: Config = Config(), *, mode: str = "theta", factor: float = 1.5,
+               duration: float = 6.0, replicas: int = 4, progress: bool = True) -> dict:
+    """Linear relaxation rate of theta (``mode="theta"``: grain velocities scaled by
+    sqrt(``factor``) at t = 0) or of tau0 (``mode="tau0"``: tracer velocities scaled), from
+    the steady state, in units of the collision frequency nu of 4.10 at the steady state --
+    the rates A and C of docs/resonance.md, so that C/A is the DSMC ``relax_ratio``.
+
+    The theta equation is autonomous (it does not involve the tracers), and with theta at
+    its steady value delta tau0 decays with C alone, so each run has one exponential
+    y - y_ss = delta0 e^(rate t).  The rate is -delta0 / int_0^t_end (y - y_ss) dt on the
+    mean trajectory of ``replicas`` independent runs (an integral averages the noise that
+    a log-linear fit of the tail would amplify); t_end = ``duration`` / |theory rate| leaves
+    a bias e^(-duration); y_ss is the mean before the kick.  Every replica is run with a kick
+    up (``factor``) and one down (1/``factor``) and the two rates are averaged, which cancels
+    the first nonlinear correction of a finite kick.  Error: jackknife over replicas."""
+    from tqdm import tqdm
+
+    from sonine_gen.validation.reference import reference
+
+    if mode not in ("theta", "tau0"):
+        raise ValueError(f"mode must be 'theta' or 'tau0', got {mode!r}")
+    if not factor > 0 or factor == 1:
+        raise ValueError(f"factor must be > 0 and != 1, got {factor!r}")
+    if not (isinstance(replicas, int) and replicas >= 2):
+        raise ValueError(f"replicas must be an integer >= 2, got {replicas!r}")
+    ref = reference(**asdict(params), internals=True, dps=30)
+    guess = abs(float(ref["relax_A" if mode == "theta" else "relax_C"]))
+    trajs, y_ss_all, nus = [], [], []
+    runs = [(rep, f) for rep in range(replicas) for f in (factor, 1 / factor)]
+    for rep, f in tqdm(runs, desc=f"relaxation {mode}", unit="run", disable=not progress):
+        sim = Simulation(params, Config(**{**asdict(config), "seed": config.seed + 1000 * rep + (f < 1)}))
+        sim.burn_in()
+
+        def y():
+            T = (sim.v**2).sum(1).mean() / D
+            return T if mode == "theta" else sim.p.mu * (sim.v0**2).sum(1).mean() / D / T
+
+        before = []
+        for _ in range(400):  # the steady value, sampled before the kick
+            sim.advance(1)
+            before.append((y(), (sim.v**2).sum(1).mean() / D))
+        y_ss = float(np.mean([b[0] for b in before]))
+        nu = sim.k["n"] * math.sqrt(2 * float(np.mean([b[1] for b in before])))
+        if mode == "theta":
+            sim.v *= math.sqrt(f)
+        else:
+            sim.v0 *= math.sqrt(f)
+        y0 = y()
+        # the same number of steps in every replica: the end time from the theory's nu
+        total = int(math.ceil(duration / (guess * sim.k["n"] * math.sqrt(2 * float(ref["theta"]))) / sim.h))
+        ys = [y0]
+        for _ in range(total):
+            sim.advance(1)
+            ys.append(y())
+        trajs.append(np.array(ys))
+        y_ss_all.append(y_ss)
+        nus.append(nu)
+    trajs, y_ss_all, nus = np.array(trajs), np.array(y_ss_all), np.array(nus)
+    h = sim.h
+
+    def one_sign(sel):
+        dev = trajs[sel].mean(0) - y_ss_all[sel].mean()
+        integral = h * (dev.sum() - 0.5 * (dev[0] + dev[-1]))
+        return -dev[0] / integral / nus[sel].mean()
+
+    def rate_of(reps):  # runs 2k (up) and 2k+1 (down) belong to replica k
+        return 0.5 * (one_sign(2 * reps) + one_sign(2 * reps + 1))
+
+    all_ = np.arange(replicas)
+    est = rate_of(all_)
+    jack = np.array([rate_of(np.delete(all_, k)) for k in all_])
+    err = math.sqrt((replicas - 1) / replicas * ((jack - jack.mean()) ** 2).sum())
+    return {"mode": mode, "rate": float(est), "rate_err": float(err), "theory": -guess, "replicas": replicas,
+            "factor": factor, "dt_tau_c": config.dt, **asdict(params)}
