@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: all generated run test check-generated bench accuracy maps convergence limits tex resonance figures dsmc dsmc-relaxation reliability clean-venv
+.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence limits tex resonance figures dsmc dsmc-relaxation reliability clean-venv
 
 all: generated
 
@@ -29,7 +29,15 @@ check-generated: generated
 	  if [ -n "$$untracked" ]; then echo "untracked generated files: $$untracked"; exit 1; fi; \
 	fi
 
-test: check-generated
+# pdflatex for the formula-sheet test: Debian's TeX packages, installed once if missing
+tex-deps:
+	@if ! command -v pdflatex >/dev/null; then \
+	  s=""; [ "$$(id -u)" = 0 ] || s="sudo"; \
+	  $$s apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$s apt-get install -y -qq --no-install-recommends \
+	    texlive-latex-base texlive-latex-recommended texlive-fonts-recommended >/dev/null; \
+	fi
+
+test: check-generated tex-deps
 	$(PY) -m pytest -q
 
 bench: generated

@@ -23,6 +23,13 @@ C_NU = 2 * SQRT_PI / 3
 
 # ---------------------------------------------------------------- closures (Sec. VI, II, III)
 
+#: the outputs this transcription provides (24 of the general scene's 33)
+KEYS = ("theta", "tau0", "gamma", "gamma0", "zeta", "zeta0",
+        "nu1", "nu2", "nu3", "nu4", "nu5", "nu6",
+        "D0_1", "D0_2", "D_1", "D_2", "DT_1", "DT_2", "DU_1", "DU_2",
+        "Lambda_1", "Lambda_2", "pstar", "xi")
+
+
 def chi_cs(phi):
     """5.1, Carnahan-Starling, and phi d ln chi / d phi."""
     chi = (1 - phi / 2) / (1 - phi) ** 3

@@ -697,6 +697,23 @@ def segregation_scene() -> Scene:
                  outputs.docs(SEGREGATION_KEYS))
 
 
+STATE_KEYS = ["chi", "chi0", "R", "R0", "theta", "tau0", "gamma", "gamma0", "relax_A", "relax_C"]
+
+STATE_DOC = """Steady state and closures of the general d = 3 suspension, for the fast paths beside the
+Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*) and the DSMC (contact
+values, drags R, R0 and the relaxation rates A, C that size its runs).  Same inputs and
+values as tracer_d3; everything else is pruned."""
+
+
+@lru_cache(maxsize=None)
+def state_scene() -> Scene:
+    """The general scene cut to its steady state and closure values (DESIGN.md, principle 4):
+    the runtime and the simulation take these from generated code, never from the reference."""
+    g = general_scene()
+    outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_KEYS}
+    return Scene("state_d3", STATE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_KEYS))
+
+
 SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
 suspension, Lambda = Lambda_1 + g* Lambda_g_1, with D0*[1], D*[1], D^T*[1], p*, xi and what
 sonine_gen.validity needs (relax_ratio, detT_1, nu1*, gamma0*).  Same inputs and values as
@@ -832,4 +849,5 @@ SCENES = [
     ("tracer_d2", disk_scene, "Hard disks, $d=2$"),
     ("tracer_dry_d3", dry_scene, r"Dry granular mixture (no gas phase): homogeneous cooling state, first Sonine"),
     ("segregation_d3", segregation_scene, r"Segregation: first-Sonine $\Lambda$ of the general scene only"),
+    ("state_d3", state_scene, r"Steady state and closures of the general scene (runtime, DSMC)"),
 ]

@@ -26,6 +26,12 @@ BASE = {
     "D": "D*, reduced mutual diffusion coefficient (4.8)",
     "DT": "D^T*, reduced thermal diffusion coefficient (4.8)",
     "DU": "D_U*, reduced velocity diffusion coefficient (4.9)",
+    "chi": "chi, contact value of the grains' pair distribution (5.1)",
+    "chi0": "chi0, contact value of the tracer-grain pair distribution (5.2)",
+    "R": "R(phi), drag of the gas on a grain over its Stokes value (2.10)",
+    "R0": "R0(phi, omega), drag of the gas on the tracer over its Stokes value (2.21)",
+    "relax_A": "A, linear relaxation rate of theta at the steady state, per nu (docs/resonance.md)",
+    "relax_C": "C, linear relaxation rate of tau0 at the steady state, per nu (docs/resonance.md)",
     "relax_ratio": "C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 "
                    "(docs/resonance.md)",
     "Phi": "Phi, the coupling of D* to D^T* (b21)",

@@ -21,10 +21,7 @@ from sonine_gen.validation.accuracy import error
 from benchmarks import bench_evaluate, handwritten
 
 TOL = 1e-10
-KEYS = ("theta", "tau0", "gamma", "gamma0", "zeta", "zeta0",
-        "nu1", "nu2", "nu3", "nu4", "nu5", "nu6",
-        "D0_1", "D0_2", "D_1", "D_2", "DT_1", "DT_2", "DU_1", "DU_2",
-        "Lambda_1", "Lambda_2", "pstar", "xi")
+KEYS = handwritten.KEYS
 
 
 @pytest.fixture(scope="module")

@@ -15,6 +15,7 @@ import sympy as sp
 
 import sonine_gen
 from sonine_gen.runtime import higher_order as H
+from sonine_gen.validation.higher_order_mp import d0_orders_mp
 from sonine_gen.engine.moments import Pair, d, pair_moment, sonine
 from sonine_gen.validation.reference import chi0 as chi0_of
 
@@ -98,12 +99,12 @@ def test_evaluate_order_keys_and_validation():
 
 def test_float64_orders_against_exact_engine_at_N8():
     """D0*[1..8] by float64 quadrature against the exact moment engine solved at 40 digits
-    (sonine_gen.runtime.higher_order.d0_orders_mp): agreement to 1e-12 (measured: ~1e-14)."""
+    (sonine_gen.validation.higher_order_mp.d0_orders_mp): agreement to 1e-12 (measured: ~1e-14)."""
     p = POINTS[0]
     g = sonine_gen.evaluate(**p)
     st = dict(mu=p["mu"], omega=p["omega"], alpha0=p["alpha0"], tau0=float(g["tau0"]), theta=float(g["theta"]),
               gamma0=float(g["gamma0"]), chi0=float(chi0_of(p["phi"], p["omega"])))
-    exact = H.d0_orders_mp(8, **st)
+    exact = d0_orders_mp(8, **st)
     fast = H.d0_orders(8, **st)
     assert max(abs(fast[i] / float(exact[i]) - 1) for i in range(8)) <= 1e-12
 

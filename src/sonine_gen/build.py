@@ -21,8 +21,8 @@ from pathlib import Path  # noqa: E402
 import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from derivations import model  # noqa: E402
-from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module  # noqa: E402
+from derivations import model, sonine_tables  # noqa: E402
+from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module, table_module  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 PRODUCER = "sonine_gen.build (sonine_gen.engine.printers)"
@@ -58,6 +58,8 @@ def main(argv: list[str] | None = None) -> int:
         head = numpy_module.HEADER.format(producer=PRODUCER, scene=name, sympy_version=sympy.__version__)
         tex = latex_sheet.tex_comment(head) + sh.section(scene, title)
         changed.append(write(out / f"{name}.tex", tex))
+    tables = table_module.table_module("sonine_tables_d3", sonine_tables.DOC, sonine_tables.tables(3), PRODUCER)
+    changed.append(write(out / "sonine_tables_d3.py", tables))
     head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
     changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in model.SCENES], head)))
     print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")

@@ -21,35 +21,6 @@ import sys
 
 DEFAULTS = {"mu": 4.0, "omega": 2.0, "alpha": 0.8, "alpha0": 0.8, "phi": 0.1, "tex": 0.1}
 
-DESCRIPTIONS = {
-    "theta": "T/T_ex (2.18)",
-    "tau0": "T0/T (2.29)",
-    "gamma": "gamma* = lambda theta^-1/2",
-    "gamma0": "gamma0* = lambda0 theta^-1/2",
-    "zeta": "zeta* (2.17)",
-    "zeta0": "zeta0* (2.27)",
-    **{f"nu{i}": f"nu{i}* (c{i})" for i in range(1, 7)},
-    "D0_1": "D0* tracer diffusion, 1st Sonine",
-    "D0_2": "D0* tracer diffusion, 2nd Sonine",
-    "D_1": "D* mutual diffusion, 1st Sonine",
-    "D_2": "D* mutual diffusion, 2nd Sonine",
-    "DT_1": "D^T* thermal diffusion, 1st Sonine",
-    "DT_2": "D^T* thermal diffusion, 2nd Sonine",
-    "DU_1": "D_U* velocity diffusion, 1st Sonine",
-    "DU_2": "D_U* velocity diffusion, 2nd Sonine",
-    "relax_ratio": "C/A, relaxation rates tau0/theta (pole of D^T*, D*, Lambda at 1)",
-    "Lambda_1": "Lambda segregation factor (8.3) at g* = 0, 1st Sonine",
-    "Lambda_2": "Lambda segregation factor (8.3) at g* = 0, 2nd Sonine",
-    "Lambda_g_1": "dLambda/dg* (8.3), 1st Sonine",
-    "Lambda_g_2": "dLambda/dg* (8.3), 2nd Sonine",
-    "detT_1": "nu1*+gamma0*-2gamma*/theta-zeta*/2, D^T* 1st-Sonine rate (<= 0: D^T* in doubt)",
-    "detT_2": "determinant of the 2x2 D^T* system (b15)",
-    "det0_2": "determinant of the 2x2 D0*, D*, D_U* system (b18.1)",
-    "decay_1": "tracer-mode decay rate per k^2 (6.7), 1st Sonine",
-    "decay_2": "tracer-mode decay rate per k^2 (6.7), 2nd Sonine",
-    "pstar": "p* reduced pressure (3.15)",
-    "xi": "xi = p* + phi dp*/dphi (Sec. VIII)",
-}
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -175,6 +146,7 @@ def _phase_diagram(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     import sonine_gen
+    from sonine_gen.runtime.evaluate import describe
 
     if args.command in ("segregation", "phase-diagram", "dsmc"):
         try:
@@ -206,6 +178,6 @@ def main(argv: list[str] | None = None) -> int:
     print(f"scene {scene}: " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
     width = max(map(len, values))
     for k, v in values.items():
-        desc = DESCRIPTIONS.get(k) or (f"{k[:2]}* Sonine order {k.split('_')[1]}" if "_" in k else "")
+        desc = describe(k)
         print(f"  {k:<{width}}  {v: .15e}  {desc}")
     return 0

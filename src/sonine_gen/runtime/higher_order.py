@@ -20,31 +20,22 @@ on [0, 1].  The rules are exact up to degree about 2 n_herm - 1 in G, which boun
 usable order: the integrand has degree 4N in V, so n_herm >= 2N + 2.  The quadrature error is
 measured by changing the rules (``collision_matrix(..., n_herm=..., n_rad=...)`` with other
 node counts; docs/sonine_reliability.md: <= 1.3e-14 relative at 66 points) and checked
-against the exact rational engine, ``d0_orders_mp``.
+against the exact rational engine, :func:`sonine_gen.validation.higher_order_mp.d0_orders_mp`.
 """
 
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
-import sympy as sp
 
-from sonine_gen.engine.moments import d as d_sym, maxwell_moment, sonine, v2
-from sonine_gen.validation.quadrature import _rules
+from sonine_gen.generated import sonine_tables_d3 as tables
+from sonine_gen.runtime.quadrature_rules import rules
 
 
-@lru_cache(maxsize=None)
-def _laguerre_coeffs(N: int, dim: int = 3) -> np.ndarray:
-    """Coefficients c[k, j] of L_k^(dim/2)(x) = sum_j c[k, j] x^j."""
-    out = np.zeros((N, N))
-    xs = sp.Symbol("x")
-    for k in range(N):
-        poly = sp.Poly(sonine(k, xs).subs(d_sym, dim), xs)
-        for (j,), c in poly.terms():
-            out[k, j] = float(c)
-    return out
+def _laguerre_coeffs(N: int) -> np.ndarray:
+    """Coefficients c[k, j] of L_k^(3/2)(x) = sum_j c[k, j] x^j, k, j < N (generated, exact)."""
+    return tables.LAGUERRE[:N, :N]
 
 
 def _laguerre(c: np.ndarray, x: np.ndarray) -> np.ndarray:
@@ -59,30 +50,14 @@ def _laguerre(c: np.ndarray, x: np.ndarray) -> np.ndarray:
     return out
 
 
-@lru_cache(maxsize=None)
-def _fokker_planck_unit(N: int) -> tuple[np.ndarray, np.ndarray]:
-    """D, F of :func:`fokker_planck_matrices` at a0 = m0 = 1 (exact, SymPy; once per N)."""
-    D = np.zeros((N, N))
-    F = np.zeros((N, N))
-    one = sp.Integer(1)
-    for k in range(N):
-        h = sonine(k, v2).subs(d_sym, 3)
-        hp, hpp = sp.diff(h, v2), sp.diff(h, v2, 2)
-        for l_ in range(N):
-            p = sonine(l_, v2).subs(d_sym, 3)
-            D[k, l_] = float(maxwell_moment(p * (2 * v2 * hp + h) * v2, one).subs(d_sym, 3))
-            F[k, l_] = float(-maxwell_moment(p * (2 * (3 + 2) * hp + 4 * v2 * hpp) * v2, one).subs(d_sym, 3))
-    return D, F
-
-
 def fokker_planck_matrices(N: int, a0: float, m0: float) -> tuple[np.ndarray, np.ndarray]:
     """Drift D_kl = int f0M L_l V . V.d(L_k V) and diffusion F_kl = -(m0)^-1 int f0M L_l V .
     Laplacian(L_k V) (multiply F by T_ex), per unit n0, exact.  With W = sqrt(a0) V the
     Maxwellian and the Sonine polynomials depend on W alone, V.d/dV is scale-free, V.V = W.W/a0
-    and the Laplacian is a0 times that in W: D = D(a0 = 1)/a0 and F = F(m0 = 1)/m0, so the
-    moments are computed once per N (``d0_orders_mp`` keeps the direct a0-dependent form)."""
-    D1, F1 = _fokker_planck_unit(N)
-    return D1 / a0, F1 / m0
+    and the Laplacian is a0 times that in W: D = D(a0 = 1)/a0 and F = F(m0 = 1)/m0, with the
+    unit moments exact from ``generated/sonine_tables_d3.py`` (derivations/sonine_tables.py;
+    the validation's ``d0_orders_mp`` keeps the direct a0-dependent form)."""
+    return tables.FP_DRIFT[:N, :N] / a0, tables.FP_DIFFUSION[:N, :N] / m0
 
 
 def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, *, n_herm: int | None = None,
@@ -94,7 +69,7 @@ def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, *, n_herm: i
     a0, a = m0 / (2 * T0), 0.5
     A, b = a0 + a, a0 * a / (a0 + a)
     M = 1.0 / (1.0 + mu)
-    (xh, wh), (rr, wr), (c, wc), _ = _rules(n_herm, n_rad, n_cos, 1, r_max)
+    (xh, wh), (rr, wr), (c, wc), _ = rules(n_herm, n_rad, n_cos, 1, r_max)
     G = np.stack(np.meshgrid(xh, xh, xh, indexing="ij"), -1).reshape(-1, 3) / math.sqrt(A)
     wG = np.prod(np.stack(np.meshgrid(wh, wh, wh, indexing="ij"), -1).reshape(-1, 3), axis=1)
     keep = wG > wG.max() * 1e-22  # nodes below this weight cannot matter at 1e-16
@@ -151,34 +126,3 @@ def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -
     """D0*[1..N] at a steady state (tau0, theta, gamma0* = gamma0/nu, chi0 given)."""
     R = tracer_matrix(N, mu=mu, omega=omega, alpha0=alpha0, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0, **rule)
     return d0_from_matrix(R, mu=mu, tau0=tau0)
-
-
-def d0_orders_mp(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, dps: int = 40):
-    """High-precision reference of :func:`d0_orders`: collision matrix by the exact moment
-    engine (``moments.laguerre_collision_matrix``), Fokker-Planck matrices exact, systems
-    solved with mpmath at ``dps`` digits.  The state (tau0, theta, gamma0, chi0) is taken as
-    given (exact binary values of the floats)."""
-    import mpmath as mp
-
-    from sonine_gen.engine.moments import laguerre_collision_matrix
-
-    mu_q, tau_q = sp.Rational(mu), sp.Rational(tau0)
-    with mp.workdps(dps):
-        J = laguerre_collision_matrix(N, mu_q, tau_q, sp.Rational(alpha0), dps=dps)
-        a0 = mu_q / (2 * tau_q)
-        R = mp.matrix(N, N)
-        sbar = (1 + mp.mpf(omega)) / 2
-        for k in range(N):
-            h = sonine(k, a0 * v2).subs(d_sym, 3)
-            hp, hpp = sp.diff(h, v2), sp.diff(h, v2, 2)
-            for l_ in range(N):
-                p = sonine(l_, a0 * v2).subs(d_sym, 3)
-                Dkl = maxwell_moment(p * (2 * v2 * hp + h) * v2, a0).subs(d_sym, 3)
-                Fkl = -maxwell_moment(p * (10 * hp + 4 * v2 * hpp) * v2, a0).subs(d_sym, 3) / mu_q
-                fp = mp.mpf(sp.N(Dkl, dps + 10)) + mp.mpf(sp.N(Fkl, dps + 10)) / mp.mpf(theta)
-                R[k, l_] = mp.mpf(gamma0) * fp - mp.mpf(chi0) * sbar**2 * J[k, l_] / mp.sqrt(2)
-        out = []
-        for n in range(1, N + 1):
-            x = mp.lu_solve(R[:n, :n], mp.matrix([1] + [0] * (n - 1)))
-            out.append(mp.mpf(tau0) * 3 * mp.mpf(tau0) / mp.mpf(mu) * x[0])
-        return out

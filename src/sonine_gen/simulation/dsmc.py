@@ -45,6 +45,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sonine_gen.generated import state_d3
+
 D = 3
 
 
@@ -60,23 +62,24 @@ class Params:
     tex: float
 
     def __post_init__(self):
-        checks = {"mu": (0, math.inf, True), "omega": (0, math.inf, True), "alpha": (0, 1, False),
-                  "alpha0": (0, 1, False), "phi": (0, 0.6, True), "tex": (0, math.inf, True)}
-        for k, (lo, hi, hi_open) in checks.items():
-            x = getattr(self, k)
-            if not (isinstance(x, (int, float)) and lo < x and (x < hi if hi_open else x <= hi)):
-                interval = f"({lo}, {'inf' if hi == math.inf else hi}{')' if hi_open else ']'}"
+        for k, (lo, hi, _doc) in state_d3.PARAMS.items():  # the model's ranges, written once
+            x, interval = getattr(self, k), state_d3.INTERVALS[k]
+            closed = interval[-1] == "]"
+            if not (isinstance(x, (int, float)) and lo < x and (x <= hi if closed else x < hi)):
                 raise ValueError(f"{k} must lie in {interval}, got {x!r}")
+
+    def state(self) -> dict:
+        """Steady state, closures and relaxation rates of the theory at this point (generated
+        ``state_d3`` scene: no reference, which stays independent of what it checks)."""
+        return {k: float(v) for k, v in state_d3.evaluate(**asdict(self)).items()}
 
     def rates(self) -> dict:
         """Density, contact values and friction coefficients in simulation units."""
-        from sonine_gen.validation.reference import R, R0, chi, chi0
-
         n = 6 * self.phi / math.pi
         g_st = 1 / math.sqrt(self.tex)
-        return {"n": n, "chi": float(chi(self.phi)), "chi0": float(chi0(self.phi, self.omega)),
-                "gamma": g_st * float(R(self.phi)),
-                "gamma0": g_st * self.omega / self.mu * float(R0(self.phi, self.omega)),
+        st = self.state()
+        return {"n": n, "chi": st["chi"], "chi0": st["chi0"], "gamma": g_st * st["R"],
+                "gamma0": g_st * self.omega / self.mu * st["R0"],
                 "sbar": (1 + self.omega) / 2, "M": 1 / (1 + self.mu)}
 
 
@@ -404,15 +407,13 @@ def relaxation(params: Params, config: Config = Config(), *, mode: str = "theta"
     the first nonlinear correction of a finite kick.  Error: jackknife over replicas."""
     from tqdm import tqdm
 
-    from sonine_gen.validation.reference import reference
-
     if mode not in ("theta", "tau0"):
         raise ValueError(f"mode must be 'theta' or 'tau0', got {mode!r}")
     if not factor > 0 or factor == 1:
         raise ValueError(f"factor must be > 0 and != 1, got {factor!r}")
     if not (isinstance(replicas, int) and replicas >= 2):
         raise ValueError(f"replicas must be an integer >= 2, got {replicas!r}")
-    ref = reference(**asdict(params), internals=True, dps=30)
+    ref = params.state()
     guess = abs(float(ref["relax_A" if mode == "theta" else "relax_C"]))
     trajs, y_ss_all, nus = [], [], []
     runs = [(rep, f) for rep in range(replicas) for f in (factor, 1 / factor)]

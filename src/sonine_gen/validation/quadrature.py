@@ -33,6 +33,8 @@ from typing import Callable
 
 import numpy as np
 
+from sonine_gen.runtime.quadrature_rules import rules
+
 Integrand = Callable[..., np.ndarray]
 
 
@@ -58,19 +60,6 @@ class Species:
         return 0.5 * (1.0 + self.omega)
 
 
-def _rules(n_herm: int, n_rad: int, n_cos: int, n_az: int, r_max: float):
-    xh, wh = np.polynomial.hermite.hermgauss(n_herm)
-    xr, wr = np.polynomial.legendre.leggauss(n_rad)
-    r = 0.5 * r_max * (xr + 1.0)
-    wr = 0.5 * r_max * wr
-    xc, wc = np.polynomial.legendre.leggauss(n_cos)
-    c = 0.5 * (xc + 1.0)
-    wc = 0.5 * wc
-    az = 2.0 * np.pi * np.arange(n_az) / n_az
-    waz = np.full(n_az, 2.0 * np.pi / n_az)
-    return (xh, wh), (r, wr), (c, wc), (az, waz)
-
-
 def maxwellian_moment(
     integrand: Integrand,
     sp: Species,
@@ -92,7 +81,7 @@ def maxwellian_moment(
     a = 0.5  # m / (2 T)
     A = a0 + a
     b = a0 * a / A
-    (xh, wh), (r, wr), (c, wc), (az, waz) = _rules(n_herm, n_rad, n_cos, n_az, r_max)
+    (xh, wh), (r, wr), (c, wc), (az, waz) = rules(n_herm, n_rad, n_cos, n_az, r_max)
 
     # Relative velocity g = (0, 0, r / sqrt(b)); hemisphere s.g > 0 about z.
     gmag = r / math.sqrt(b)

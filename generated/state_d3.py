@@ -1,0 +1,168 @@
+# ----------------------------------------------------------------------------
+# GENERATED FILE - DO NOT EDIT.
+# Produced by sonine_gen.build (sonine_gen.engine.printers) from the scene "state_d3" with SymPy 1.14.0.
+# Regenerate with `make`; CI fails when this file differs from a regeneration.
+# ----------------------------------------------------------------------------
+
+"""Steady state and closures of the general d = 3 suspension, for the fast paths beside the
+Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*) and the DSMC (contact
+values, drags R, R0 and the relaxation rates A, C that size its runs).  Same inputs and
+values as tracer_d3; everything else is pruned.
+
+Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
+
+* ``mu`` in (0.0, inf): mass ratio m0/m
+* ``omega`` in (0.0, inf): diameter ratio sigma0/sigma
+* ``alpha`` in (0.0, 1.0]: grain-grain coefficient of restitution
+* ``alpha0`` in (0.0, 1.0]: tracer-grain coefficient of restitution
+* ``phi`` in (0.0, 0.6): solid volume fraction (2.9)
+* ``tex`` in (0.0, inf): reduced bath temperature T_ex* (2.20)
+
+Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays):
+
+* ``chi``: chi, contact value of the grains' pair distribution (5.1)
+* ``chi0``: chi0, contact value of the tracer-grain pair distribution (5.2)
+* ``R``: R(phi), drag of the gas on a grain over its Stokes value (2.10)
+* ``R0``: R0(phi, omega), drag of the gas on the tracer over its Stokes value (2.21)
+* ``theta``: theta = T/T_ex, granular temperature over bath temperature (2.18)
+* ``tau0``: tau0 = T0/T, tracer over granular temperature (2.29)
+* ``gamma``: gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)
+* ``gamma0``: gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)
+* ``relax_A``: A, linear relaxation rate of theta at the steady state, per nu (docs/resonance.md)
+* ``relax_C``: C, linear relaxation rate of tau0 at the steady state, per nu (docs/resonance.md)
+"""
+
+import numpy
+
+from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
+
+SCENE = 'state_d3'
+OPERATION_COUNT = 325  # SymPy count_ops of the emitted steps
+
+#: input name -> (low, high, meaning)
+PARAMS = {
+    'mu': (0.0, float('inf'), 'mass ratio m0/m'),
+    'omega': (0.0, float('inf'), 'diameter ratio sigma0/sigma'),
+    'alpha': (0.0, 1.0, 'grain-grain coefficient of restitution'),
+    'alpha0': (0.0, 1.0, 'tracer-grain coefficient of restitution'),
+    'phi': (0.0, 0.6, 'solid volume fraction (2.9)'),
+    'tex': (0.0, float('inf'), 'reduced bath temperature T_ex* (2.20)'),
+}
+#: input name -> valid interval; a round bracket excludes that end
+INTERVALS = {'mu': '(0.0, inf)', 'omega': '(0.0, inf)', 'alpha': '(0.0, 1.0]', 'alpha0': '(0.0, 1.0]', 'phi': '(0.0, 0.6)', 'tex': '(0.0, inf)'}
+#: output key -> meaning (equation labels of the paper)
+OUTPUTS = {
+    'chi': "chi, contact value of the grains' pair distribution (5.1)",
+    'chi0': 'chi0, contact value of the tracer-grain pair distribution (5.2)',
+    'R': 'R(phi), drag of the gas on a grain over its Stokes value (2.10)',
+    'R0': 'R0(phi, omega), drag of the gas on the tracer over its Stokes value (2.21)',
+    'theta': 'theta = T/T_ex, granular temperature over bath temperature (2.18)',
+    'tau0': 'tau0 = T0/T, tracer over granular temperature (2.29)',
+    'gamma': 'gamma* = lambda theta^(-1/2), reduced drag of the grains (2.20)',
+    'gamma0': 'gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)',
+    'relax_A': 'A, linear relaxation rate of theta at the steady state, per nu (docs/resonance.md)',
+    'relax_C': 'C, linear relaxation rate of tau0 at the steady state, per nu (docs/resonance.md)',
+}
+OUTPUT_KEYS = tuple(OUTPUTS)
+
+
+def evaluate(mu, omega, alpha, alpha0, phi, tex):
+    """All outputs of the scene 'state_d3' at the given parameters (numpy broadcasting).
+
+    Raises ValueError naming the parameter when an input is outside its valid range,
+    is NaN, or when the shapes do not broadcast.  Evaluated in cache-sized blocks
+    (``_runtime.CHUNK`` points).
+    """
+    _args, _shape = _prepare(PARAMS, INTERVALS, {'mu': mu, 'omega': omega, 'alpha': alpha, 'alpha0': alpha0, 'phi': phi, 'tex': tex})
+    return _chunked(_block, [_args[a] for a in ('mu', 'omega', 'alpha', 'alpha0', 'phi', 'tex')], _shape, OUTPUT_KEYS)
+
+
+def _block(mu, omega, alpha, alpha0, phi, tex):
+    """The formulas of the scene on 1-d arrays of valid inputs (one block of :func:`evaluate`)."""
+    _c0_0 = (mu + 1)**(-1.0)
+    M = _c0_0
+    M0 = _c0_0*mu
+    _c0_1 = 1 - phi
+    _c0_2 = (_c0_1*_c0_1*_c0_1)
+    _c0_3 = _c0_2**(-1.0)
+    chi = _c0_3*(1 - 1/2*phi)  # 5.1
+    _c0_4 = _c0_1**(-1.0)
+    _c0_5 = omega + 1
+    _c0_6 = phi**2
+    chi0 = 2*_c0_3*_c0_6*omega**2/_c0_5**2 + _c0_4 + 3*omega*phi/(_c0_1**2*_c0_5)  # 5.2
+    R = _c0_2*((3/2)*numpy.sqrt(phi) + 1) + 10*_c0_4*phi  # 2.10
+    R0 = R + (R - 1)*(omega - 1)*(omega*(-1137/125*_c0_6 + (5669/500)*(phi*phi*phi) + (133/50)*phi) + 1)  # 2.21
+    _c0_7 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_7/(phi*numpy.sqrt(tex))  # 2.20
+    lambda0 = R0*lambda_*omega/(R*mu)  # 3.10b
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_7*chi*(1 - alpha)*(alpha + 1)  # 2.17
+    eps = (1/2)*zeta/lambda_  # 2.20.1
+    _c0_8 = numpy.sqrt(3)
+    z_theta = (3/2)*_c0_8*eps
+    v_theta_guess = (2/3)*_c0_8*(numpy.cos((1/3)*numpy.arccos(numpy.minimum(1, z_theta))) + numpy.cosh((1/3)*numpy.arccosh(numpy.maximum(1, z_theta))) - 1)
+    _h0_0 = -eps
+    # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
+    def _residual_u_theta(u_theta):
+        _r1_0 = 3*u_theta**2
+        return _h0_0 + _r1_0 + (u_theta*u_theta*u_theta) + 2*u_theta, _r1_0 + 6*u_theta + 2
+    u_theta = _monotone_newton(_residual_u_theta, numpy.minimum(eps**(1/3), (1/2)*eps), guess=eps/(v_theta_guess*(v_theta_guess + 1)))
+    theta = (1/((u_theta + 1)*(u_theta + 1)))  # 2.18
+    _c1_0 = 1/numpy.sqrt(theta)
+    gamma = _c1_0*lambda_
+    _c1_1 = alpha0 - 1
+    _c1_2 = -_c1_1
+    one_m_alpha0 = _c1_2
+    _c1_3 = u_theta + 2
+    _c1_4 = _c1_3*u_theta
+    tau0_m1_start = numpy.maximum(_c1_4, _c1_1/(M*_c1_2 + 2*M0))
+    _c1_5 = mu + 1
+    _c1_6 = alpha0 + 1
+    _c1_7 = numpy.sqrt(numpy.pi)*M*_c1_6*chi0*(omega + 1)**2/numpy.sqrt(mu)
+    _c1_8 = (1/3)*_c1_7
+    P_start = _c1_8*numpy.sqrt(_c1_5 + tau0_m1_start)
+    _c1_9 = -2*_c1_0*_c1_3*lambda0*u_theta
+    _c1_10 = 2*_c1_0*lambda0
+    _c1_11 = M0*_c1_6 + one_m_alpha0
+    tau0_m1_guess1 = (-P_start*one_m_alpha0 - _c1_9)/(P_start*_c1_11 + _c1_10)
+    _c1_12 = numpy.sqrt(_c1_5 + tau0_m1_guess1)
+    _c1_13 = _c1_11*_c1_8
+    tau0_m1_guess = (-_c1_12*_c1_8*one_m_alpha0 - _c1_9)/(_c1_10 + _c1_12*_c1_13)
+    _h1_0 = -_c1_4
+    _h1_1 = _c1_10
+    _h1_2 = _c1_5
+    _h1_3 = _c1_11
+    _h1_4 = _c1_8
+    _h1_5 = _c1_13
+    _h1_6 = (1/6)*_c1_7
+    # tau0_m1: root of its residual (2.29); tau0 - 1, tau0 = T0/T the temperature ratio
+    def _residual_tau0_m1(tau0_m1):
+        _r2_0 = numpy.sqrt(_h1_2 + tau0_m1)
+        _r2_1 = _h1_3*tau0_m1 + one_m_alpha0
+        return _h1_1*(_h1_0 + tau0_m1) + _h1_4*_r2_0*_r2_1, _h1_1 + _h1_5*_r2_0 + _h1_6*_r2_1/_r2_0
+    tau0_m1 = _monotone_newton(_residual_tau0_m1, tau0_m1_start, guess=tau0_m1_guess)
+    tau0 = tau0_m1 + 1  # 2.29
+    _c2_0 = numpy.sqrt(theta)
+    _c2_1 = _c2_0**(-1.0)
+    gamma0 = _c2_1*lambda0
+    _c2_2 = tau0**(-1.0)
+    beta = _c2_2*mu  # 2.28
+    _c2_3 = alpha0 + 1
+    s0 = M0*_c2_2*_c2_3*tau0_m1 + one_m_alpha0
+    _c2_4 = beta + 1
+    _c2_5 = numpy.sqrt(numpy.pi)*chi0/numpy.sqrt(beta)
+    zeta0 = (4/3)*M*_c2_3*numpy.sqrt(_c2_4)*_c2_5*s0*((1/2)*omega + 1/2)**2  # 2.25
+    beta_dzeta0 = -1/6*_c2_5*(omega + 1)**2*(s0 - 2)*(2*beta*s0 - 4*beta - s0)/(_c2_4*numpy.sqrt(_c2_4))
+    relax_A = lambda_*(theta - 3)/(theta*numpy.sqrt(theta))
+    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - 2*lambda0)
+    return {
+        'chi': chi,
+        'chi0': chi0,
+        'R': R,
+        'R0': R0,
+        'theta': theta,
+        'tau0': tau0,
+        'gamma': gamma,
+        'gamma0': gamma0,
+        'relax_A': relax_A,
+        'relax_C': relax_C,
+    }
