@@ -7,7 +7,7 @@ import sympy as sp
 
 from derivations import model
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[1]  # tests/ lies at the top of the checkout
 
 
 @lru_cache(maxsize=None)

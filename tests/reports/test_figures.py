@@ -9,7 +9,7 @@ import pytest
 
 import sonine_gen
 from sonine_gen.runtime import segregate as seg
-FIG = Path(__file__).resolve().parents[1] / "docs" / "figures"
+FIG = Path(__file__).resolve().parents[2] / "docs" / "figures"
 NAMES = ["fig01_D0", "fig02_D", "fig03_DT", "fig04_DU", "fig09_tau0", "fig10_tau0", "fig11_D0", "fig12_D0",
          "fig13_phase", "fig14_phase", "fig15_phase", "fig16_phase", "fig17_phase", "stability_map"]
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 GEN = ROOT / "generated"
 MODULES = ["tracer_d3.py", "tracer_dry_d3.py", "segregation_d3.py", "tracer_dilute_d3.py", "tracer_d2.py", "limits_dilute_elastic_d3.py",
            "limits_dilute_equivalent_d3.py", "limits_elastic_bath_free_d3.py", "limits_elastic_d3.py",
