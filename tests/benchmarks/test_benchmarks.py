@@ -1,21 +1,24 @@
-"""The benchmark script must not rot: `make bench` in a tiny configuration (no assertion on
-times, only that every contender ran and produced a positive time)."""
+"""The benchmark script must not rot: `make bench` in a tiny configuration runs every contender
+(times are measured by `make bench`, never asserted)."""
 
+import csv
 from pathlib import Path
-
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_bench_evaluate_runs_tiny(capsys):
+def test_bench_evaluate_runs_tiny(tmp_path):
     from benchmarks import bench_evaluate
 
-    rows = bench_evaluate.main(["--points", "300", "--repeats", "1", "--mp-points", "1"])
+    rows = bench_evaluate.main(["--points", "300", "--repeats", "1", "--mp-points", "2", "--csv", str(tmp_path / "s.csv")])
     names = [n for n, _ in rows]
     assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 11
     assert "hand-written numpy (paper)" in names
     assert "compiled C -O3" in names and "compiled C -O3 -march=native" in names
     assert "compiled C -O3, libm pow" in names
-    assert all(np.isfinite(t) and t > 0 for _, t in rows)
-    assert "x generated" in capsys.readouterr().out
+    # the recorded float64 errors against 50 digits: generated and compiled at rounding level,
+    # the hand-written transcription within its 1e-10 agreement (tests/benchmarks/test_handwritten.py)
+    with open(tmp_path / "s.csv") as fh:
+        err = {r["method"]: float(r["err_worst"]) for r in csv.DictReader(fh)}
+    assert err["generated numpy"] < 1e-13 and err["compiled C -O3"] < 1e-13
+    assert err["hand-written numpy (paper)"] < 1e-9

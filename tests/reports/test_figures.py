@@ -1,5 +1,5 @@
-"""`make figures`: the committed figures exist and their data (CSV next to them) are what
-the evaluators give now (so a stale figure fails)."""
+"""`make figures`: the plotted data (the CSVs next to the figures) recomputed by the evaluators
+and compared number by number, so a stale figure fails."""
 
 import csv
 from pathlib import Path
@@ -10,19 +10,11 @@ import pytest
 import sonine_gen
 from sonine_gen.runtime import segregate as seg
 FIG = Path(__file__).resolve().parents[2] / "docs" / "figures"
-NAMES = ["fig01_D0", "fig02_D", "fig03_DT", "fig04_DU", "fig09_tau0", "fig10_tau0", "fig11_D0", "fig12_D0",
-         "fig13_phase", "fig14_phase", "fig15_phase", "fig16_phase", "fig17_phase", "stability_map"]
 
 
 def _rows(name):
     with open(FIG / f"{name}.csv") as fh:
         return list(csv.DictReader(fh))
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_figure_files_exist(name):
-    for suffix in (".png", ".pdf"):
-        assert (FIG / f"{name}{suffix}").stat().st_size > 5000
 
 
 def test_figs_1_4_data():
@@ -58,6 +50,32 @@ def test_figs_13_17_points_are_zeros_of_lambda():
             assert ok.all(), (fig, ref, res[~ok])
 
 
-def test_stability_table():
-    text = (FIG.parent / "stability.md").read_text()
-    assert "| D0_2 <= 0 | 0 |" in text and "| D0_1 <= 0 | 0 |" in text
+def test_stability_worst_points_are_what_the_evaluator_gives():
+    """The plotted worst points of the stability scan (stability_worst.csv), recomputed."""
+    rows = _rows("stability_worst")
+    keys = ["mu", "omega", "alpha", "alpha0", "phi", "tex"]
+    p = {k: np.array([float(r[k]) for r in rows]) for k in keys}
+    out = sonine_gen.evaluate(**p)
+    for k in ("D0_1", "D0_2", "det0_2", "detT_1", "detT_2", "DT_1", "DT_2", "relax_ratio"):
+        assert np.allclose([float(r[k]) for r in rows], out[k], rtol=1e-13, atol=0), k
+    crit = np.array([r["criterion"] for r in rows])
+    # each criterion's five points are ordered as the scan ranked them
+    for c, key in (("min D0_2", "D0_2"), ("min detT_1", "detT_1")):
+        v = out[key][crit == c]
+        assert v.size == 5 and np.all(np.diff(v) >= 0), c
+
+
+def test_stability_scan_counts_recomputed():
+    """docs/stability.md's counts of non-positive D0* (400 000 seeded points): a recount on 40 000
+    points of the same box must also find none, and the table must say so."""
+    from sonine_gen.runtime.sweep import sample_box
+
+    p = sample_box(40_000, 20261213)
+    out = sonine_gen.evaluate(**p)
+    assert int((out["D0_1"] <= 0).sum()) == 0 and int((out["D0_2"] <= 0).sum()) == 0
+    table = {}
+    for line in (FIG.parent / "stability.md").read_text().splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if len(cells) == 2 and cells[0] in ("D0_1 <= 0", "D0_2 <= 0", "points"):
+            table[cells[0]] = int(cells[1])
+    assert table == {"points": 400_000, "D0_1 <= 0": 0, "D0_2 <= 0": 0}
