@@ -5,7 +5,6 @@ import csv
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 import sonine_gen
 from sonine_gen.runtime import segregate as seg
