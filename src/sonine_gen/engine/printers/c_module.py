@@ -25,7 +25,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter, known_functions_C99
 from sympy.printing.precedence import PRECEDENCE
 
-from sonine_gen.engine.printers import numpy_module as codegen
+from sonine_gen.engine.printers.powers import MAX_EXPANDED, Product, expansion, product_text
 from sonine_gen.engine.plan import Assignment, count_ops, evaluation_plan
 from sonine_gen.engine.scene import Scene
 from sonine_gen.runtime.c_abi import META_SYMBOL, entry_point
@@ -49,11 +49,6 @@ _INTERNAL = {"n", "in", "out", "i", "it", "f", "fp", "step", "DBL_EPSILON", "SON
 #: math.h names a scene quantity must not shadow (they are suffixed with "_")
 _LIBM = {v for v in known_functions_C99.values() if isinstance(v, str)} | {
     "abs", "pow", "sqrt", "fmin", "fmax", "fabs", "cbrt", "errno", "INFINITY", "NAN", "HUGE_VAL"}
-
-
-#: largest |exponent| written as a product by ``expand_powers``: the numpy printer's, so that
-#: by default both evaluate the same operations (codegen.MAX_EXPANDED)
-MAX_EXPANDED = codegen.MAX_EXPANDED
 
 
 class _CPrinter(C99CodePrinter):
@@ -90,13 +85,10 @@ class _CPrinter(C99CodePrinter):
             return f"sqrt({self._print(b)})"
         if e == -sp.S.Half:
             return f"(1.0/sqrt({self._print(b)}))"
-        twice = 2 * e
-        if twice.is_Integer and (e == 2 or (self.expand_powers and abs(e) <= MAX_EXPANDED)):
+        p = expansion(e) if self.expand_powers else (Product(2, False, False) if e == 2 else None)
+        if p is not None:  # the rule of printers/powers.py (x*x even without expand_powers)
             base = self.parenthesize(b, PRECEDENCE["Mul"], strict=True)
-            k = abs(int(twice))
-            factors = [base] * (k // 2) + ([f"sqrt({self._print(b)})"] if k % 2 else [])
-            prod = "(" + "*".join(factors) + ")"
-            return f"(1.0/{prod})" if e < 0 else prod
+            return product_text(p, base, f"sqrt({self._print(b)})", "1.0")
         return f"pow({self._print(b)}, {self._print(e)})"
 
 

@@ -18,6 +18,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
 from sonine_gen.engine.plan import Assignment, count_ops, evaluation_plan
+from sonine_gen.engine.printers.powers import expansion, product_text
 from sonine_gen.engine.scene import Scene
 
 HEADER = '''\
@@ -29,10 +30,6 @@ HEADER = '''\
 '''
 
 
-#: largest |exponent| of an integer or half-integer power written as a product (the scenes
-#: use up to 11/2): numpy's ``**`` is a libm ``pow`` call per element except for the exponents
-#: 2, -1, 1/2 it special-cases, and a product is several times cheaper (docs/performance.md)
-MAX_EXPANDED = 6
 
 
 class _Printer(NumPyPrinter):
@@ -41,14 +38,11 @@ class _Printer(NumPyPrinter):
 
     def _print_Pow(self, expr, rational=False):
         b, e = expr.base, expr.exp
-        twice = 2 * e
-        if not (twice.is_Integer and 2 < abs(twice) <= 2 * MAX_EXPANDED and e != -1 and e != 2):
+        p = None if e == 2 else expansion(e)  # numpy squares natively
+        if p is None:
             return super()._print_Pow(expr, rational=rational)
         base = self.parenthesize(b, 60, strict=True)  # 60: PRECEDENCE["Mul"], binds the product
-        k = abs(int(twice))
-        factors = [base] * (k // 2) + ([f"numpy.sqrt({self._print(b)})"] if k % 2 else [])
-        prod = "(" + "*".join(factors) + ")"
-        return f"(1/{prod})" if e < 0 else prod
+        return product_text(p, base, f"numpy.sqrt({self._print(b)})", "1")
 
     def _print_Min(self, expr):
         return self._nested("numpy.minimum", expr.args)
