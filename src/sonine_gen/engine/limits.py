@@ -66,7 +66,9 @@ class _Twins:
 def restrict(scene: Scene, name: str, doc: str, fixed: dict, roots: dict | None = None,
              simplify: bool = True) -> Scene:
     """``fixed``: input symbol -> value (number or expression in the remaining inputs);
-    ``roots``: root symbol -> value it must take in this limit (checked)."""
+    ``roots``: root symbol -> value it must take in this limit (checked).  The limit is taken
+    of the rewritten steps (the parent's rewrites are applied first)."""
+    scene = scene.rewritten()
     roots = roots or {}
     sub = dict(fixed)
     steps = []
@@ -144,6 +146,7 @@ def asymptotic(scene: Scene, name: str, doc: str, var: sp.Symbol, limits, keys) 
     written in the scene's other quantities (chi0, lambda, R, ...), which stay steps.  SymPy's
     ``as_leading_term`` is taken in x = var (point 0) or x = 1/var (point oo); outputs are named
     ``<key>_<suffix>``."""
+    scene = scene.rewritten()
     defs = _dependent(scene, var)
     x = sp.Dummy("x", positive=True)
     outputs, docs = {}, {}
@@ -163,6 +166,7 @@ def first_order(scene: Scene, name: str, doc: str, var: sp.Symbol, at, root_valu
     r'(at) = -(d res/d var) / (d res/d r).  ``root_values``: the roots at ``var = at`` (proved
     by :func:`restrict` for the scene at that point).  Outputs ``<key>`` (the linear form) and
     ``<key>_slope``."""
+    scene = scene.rewritten()
     defs = {s.name: s.expr for s in scene.steps if isinstance(s, Def)}
     point = {var: at} | {r: v for r, v in root_values.items()}
     slopes, docs = {}, {}

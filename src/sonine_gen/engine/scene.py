@@ -94,6 +94,8 @@ class Scene:
     steps: list[Step]
     outputs: dict[str, sp.Expr]
     output_docs: dict[str, str] = field(default_factory=dict)
+    #: numerical rewrites (:mod:`sonine_gen.engine.rewriting`), applied once by :meth:`rewritten`
+    rewrites: tuple = ()
     _pruned: bool = field(default=False, repr=False)
 
     # ------------------------------------------------------------------ structure
@@ -127,10 +129,22 @@ class Scene:
             if unknown:
                 raise ValueError(f"{self.name}: output {k} uses undefined {unknown}")
 
+    def rewritten(self) -> "Scene":
+        """The scene with its rewrites applied to the steps they name (and none left to apply);
+        ``applied`` lists (rewrite, step name, before, after) for the checks."""
+        from sonine_gen.engine.rewriting import apply
+
+        steps, applied = apply(self.rewrites, self.steps, self.name)
+        out = Scene(self.name, self.doc, self.inputs, steps, self.outputs, self.output_docs)
+        out.applied = applied
+        return out
+
     def pruned(self) -> "Scene":
         """Fold numeric definitions and aliases into their users; drop steps no output needs.
         Only the kept steps must be well defined (a closure may leave quantities undefined
-        that the scene's outputs do not use)."""
+        that the scene's outputs do not use).  Rewrites are applied first."""
+        if self.rewrites:
+            return self.rewritten().pruned()
         consts: dict[sp.Symbol, sp.Expr] = {}
         steps: list[Step] = []
         for s in self.steps:

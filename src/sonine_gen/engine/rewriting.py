@@ -1,0 +1,78 @@
+"""Numerical rewrites as data (in the style of ``sympy.codegen.rewriting``).
+
+A :class:`Rewrite` replaces parts of the expressions of named steps by an equal form that
+float64 evaluates without cancellation: (1 - alpha)(1 + alpha) for 1 - alpha^2, the
+collision frequencies as polynomials in s0, gamma0* - gamma* through R0 - R.  Each carries
+its equivalence check; a scene lists the rewrites it uses, and :meth:`Scene.rewritten`
+applies them once, before pruning, so that the evaluation plan of every printer and the
+formula sheet see the same expressions.  A rewrite that no longer changes one of its steps
+raises (a query that silently stops matching would silently lose the accuracy).
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import Callable
+
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Rewrite:
+    """``value(expr)`` is applied to the expression of every step named in ``steps``.
+
+    ``identities``: what the symbols the rewrite introduces stand for (symbol -> expression in
+    the scene's quantities), used by :meth:`check` beside the scene's own definitions."""
+
+    name: str
+    doc: str
+    value: Callable[[sp.Expr], sp.Expr]
+    steps: tuple[str, ...]
+    identities: dict = field(default_factory=dict)
+
+    def __call__(self, expr: sp.Expr) -> sp.Expr:
+        return self.value(expr)
+
+    def check(self, scene, before: sp.Expr, after: sp.Expr, points: int = 3, digits: int = 40) -> float:
+        """Largest |after - before| / (|before| + tiny) at random points of the scene's inputs and
+        roots (every definition inlined, ``identities`` substituted): 0 up to ``digits``
+        for a true identity.  A test asserts it is below 1e-25."""
+        inline = scene.inline
+        diff = inline((after - before).xreplace(self.identities))
+        diff = inline(diff)  # identities may name steps again
+        ref = inline(before)
+        free = sorted(diff.free_symbols | ref.free_symbols, key=str)
+        rng = random.Random(f"{scene.name}:{self.name}")
+        worst = 0.0
+        for _ in range(points):
+            at = {s: sp.Rational(rng.randint(11, 89), 100) for s in free}
+            d = abs(sp.N(diff.xreplace(at), digits))
+            r = abs(sp.N(ref.xreplace(at), digits))
+            worst = max(worst, float(d / (r + sp.Float(10) ** -digits)))
+        return worst
+
+
+def apply(rewrites, steps, scene_name: str):
+    """``steps`` with every rewrite applied to its named steps; returns (steps, applied) with
+    ``applied`` a list of (rewrite, step name, before, after).  ValueError when a rewrite does
+    not change a step it names."""
+    from sonine_gen.engine.scene import Def, Root
+
+    by_name = {s.name.name: i for i, s in enumerate(steps)}
+    steps = list(steps)
+    applied = []
+    for rw in rewrites:
+        for name in rw.steps:
+            if name not in by_name:
+                continue  # the scene does not have this step (a pruned or restricted variant)
+            i = by_name[name]
+            s = steps[i]
+            before = s.expr if isinstance(s, Def) else s.residual
+            after = rw(before)
+            if after == before:
+                raise ValueError(f"{scene_name}: rewrite {rw.name!r} does not change step {name!r}")
+            steps[i] = Def(s.name, after, s.doc, s.label, s.latex, s.aid) if isinstance(s, Def) else \
+                Root(s.name, after, s.start, s.doc, s.label, s.latex, s.guess)
+            applied.append((rw, name, before, after))
+    return steps, applied
