@@ -37,7 +37,7 @@ import sympy as sp
 ROOT = Path(__file__).resolve().parents[1]
 import sonine_gen
 from benchmarks import handwritten
-from derivations import model
+from derivations import scenes
 from sonine_gen.validation.accuracy import error
 from sonine_gen.engine.printers import c_module as ccodegen
 from sonine_gen.runtime import compiled
@@ -64,7 +64,7 @@ def median_time(fn, repeats):
 
 
 def lambdify_baseline(cse=False):
-    scene = model.general_scene()
+    scene = scenes.general_scene()
     args = [p.symbol for p in scene.inputs]
     roots = scene.roots()
     u, t0 = roots[0].name, roots[1].name
@@ -165,7 +165,7 @@ def main(argv=None):
         for native, expand in ((False, True), (True, True), (False, False)):
             name = "compiled C -O3" + (" -march=native" if native else "") + (", libm pow" if not expand else "")
             t0 = time.perf_counter()
-            c_src = ccodegen.c_source(model.general_scene(), "benchmarks/bench_evaluate.py", expand_powers=expand)
+            c_src = ccodegen.c_source(scenes.general_scene(), "benchmarks/bench_evaluate.py", expand_powers=expand)
             t_src = time.perf_counter() - t0
             c_eval = compiled.load_source(c_src, native=native, cache=cache)
             contender(name, c_eval)

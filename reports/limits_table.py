@@ -26,7 +26,7 @@ import zlib
 import mpmath as mp
 import sympy as sp
 
-from derivations import model
+from derivations import scenes
 from sonine_gen.validation import paper
 from sonine_gen.validation.scene_mp import evaluate_scene
 
@@ -109,7 +109,7 @@ def check_criterion(label, key, sampler, n_roots: int = N_ROOTS, patches=(None,)
     import sonine_gen
     from sonine_gen.runtime.resonance import sign_changes
 
-    scene = model.dilute_scene()
+    scene = scenes.dilute_scene()
     forms = []
     for patch in patches:  # the printed form, then the corrected one
         lhs, rhs = paper.parse(label, patch=patch)
@@ -209,7 +209,7 @@ def _fixed_by_limit(scene):
 
 
 def prove(label, key, sampler_name, patch=None) -> bool:
-    scene = getattr(model, SYMBOLIC_SCENE[sampler_name])()
+    scene = getattr(scenes, SYMBOLIC_SCENE[sampler_name])()
     rhs = paper.parse(label, patch=patch)[1]
     return symbolic_difference(scene, rhs, key, _fixed_by_limit(scene)) == 0
 
@@ -231,7 +231,7 @@ def check_statement(start, end, scene_name, n_points: int = N_POINTS, claims=Non
     ``n_points`` random rational points (symbolic simplification of the fully inlined
     finite-density expressions takes longer than ten minutes).  Errors are relative to D0*[1]
     (the claims include exact zeros)."""
-    scene = getattr(model, scene_name)()
+    scene = getattr(scenes, scene_name)()
     rng = random.Random(zlib.crc32(scene_name.encode()))
     fixed = _fixed_by_limit(scene)
     claims = claims or statement_claims(start, end)
@@ -297,7 +297,7 @@ def check(label, key, sampler, erratum, scene, cache):
 
 
 def main() -> int:
-    scene = model.dilute_scene()
+    scene = scenes.dilute_scene()
     cache: dict = {}
     method = "40 digits x 20 pts + simplify"
     print(f"{'label':<14} {'limit':<34} {'method':<30} {'status':<11} printed-form error")

@@ -1,18 +1,18 @@
-"""Access to the symbolic model (derivations/model.py) from the tests."""
+"""Access to the symbolic model (derivations/model.py, scenes in derivations/scenes.py) from the tests."""
 
 from functools import lru_cache
 from pathlib import Path
 
 import sympy as sp
 
-from derivations import model
+from derivations import closures, model
 
 ROOT = Path(__file__).resolve().parents[1]  # tests/ lies at the top of the checkout
 
 
 @lru_cache(maxsize=None)
 def general():
-    return model.build(model.general_closure())
+    return model.build(closures.general_closure())
 
 
 def numeric_chain(ns, values: dict, targets) -> dict:

@@ -21,7 +21,7 @@ from pathlib import Path  # noqa: E402
 import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from derivations import model, sonine_tables  # noqa: E402
+from derivations import scenes, sonine_tables  # noqa: E402
 from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module, table_module  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -50,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     changed = [write(out / "__init__.py", INIT), write(out / "_runtime.py", numpy_module.runtime_module(PRODUCER))]
     sh = latex_sheet.Sheet()
-    for name, make_scene, title in tqdm(model.SCENES, desc="scenes", unit="scene"):
+    for name, make_scene, title in tqdm(scenes.SCENES, desc="scenes", unit="scene"):
         scene = make_scene()
         changed.append(write(out / f"{name}.py", numpy_module.numpy_module(scene, PRODUCER)))
         if name in C_SCENES:  # the optional compiled backend (sonine_gen.runtime.compiled), same plan
@@ -61,7 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     tables = table_module.table_module("sonine_tables_d3", sonine_tables.DOC, sonine_tables.tables(3), PRODUCER)
     changed.append(write(out / "sonine_tables_d3.py", tables))
     head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
-    changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in model.SCENES], head)))
+    changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in scenes.SCENES], head)))
     print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
     return 0
 

@@ -9,12 +9,12 @@ from sonine_gen.generated import tracer_d2
 
 from sonine_gen.validation.scene_mp import evaluate_scene
 
-from derivations import model
+from derivations import closures, scenes
 
 
 @pytest.fixture(scope="module")
 def scene():
-    return model.disk_scene()
+    return scenes.disk_scene()
 
 
 def test_generated_against_symbolic_scene(scene):
@@ -41,8 +41,8 @@ def test_disks_mechanically_equivalent_and_elastic():
 
 def test_disk_closure_contact_values():
     import sympy as sp
-    c = model.disk_closure()
-    assert sp.simplify(c["chi0"].subs(model.omega, 1) - c["chi"]) == 0  # chi0 = chi at omega = 1
+    c = closures.disk_closure()
+    assert sp.simplify(c["chi0"].subs(closures.omega, 1) - c["chi"]) == 0  # chi0 = chi at omega = 1
     with pytest.raises(ValueError, match=r"^phi must lie in \(0\.0, 0\.8\)"):
         sonine_gen.evaluate_disks(mu=1, omega=1, alpha=0.9, alpha0=0.9, phi=0.85, lam=1, lam0=1)
 
@@ -50,7 +50,7 @@ def test_disk_closure_contact_values():
 def test_general_d3_generated_against_symbolic_scene():
     """The same step-by-step check for the d = 3 scene (code generation and float64 roots,
     independently of the physics reference)."""
-    scene = model.general_scene()
+    scene = scenes.general_scene()
     rng = np.random.default_rng(23)
     for _ in range(6):
         p = dict(mu=10 ** rng.uniform(-2, 2), omega=rng.uniform(0.2, 5), alpha=rng.uniform(0.3, 1),

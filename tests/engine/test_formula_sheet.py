@@ -14,17 +14,18 @@ from functools import lru_cache
 import pytest
 import sympy as sp
 
-from _model import ROOT, model  # noqa: F401
+from _model import ROOT
+from derivations.scenes import SCENES
 from sonine_gen.engine.printers import latex_sheet as sheet
 GEN = ROOT / "generated"
-STEMS = [s[0] for s in model.SCENES]
+STEMS = [s[0] for s in SCENES]
 
 
 @lru_cache(maxsize=None)
 def built():
     sh = sheet.Sheet()
     scenes = {}
-    for stem, factory, title in model.SCENES:
+    for stem, factory, title in SCENES:
         scene = factory()
         sh.section(scene, title)
         scenes[stem] = scene

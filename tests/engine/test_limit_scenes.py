@@ -14,17 +14,17 @@ from sonine_gen.generated import limits_dilute_elastic_d3 as EL
 from sonine_gen.generated import limits_dilute_equivalent_d3 as EQ
 
 
-from derivations import model
+from derivations import scenes
 
 
 @pytest.fixture(scope="module")
 def elastic():
-    return model.dilute_elastic_scene()
+    return scenes.dilute_elastic_scene()
 
 
 @pytest.fixture(scope="module")
 def equivalent():
-    return model.dilute_equivalent_scene()
+    return scenes.dilute_equivalent_scene()
 
 
 def _inline(scene, key):
@@ -54,7 +54,7 @@ def test_elastic_bath_free_classical_results():
     """The bath-free elastic dilute scene is the classical tracer in an elastic hard-sphere
     gas: D0*[2]/D0*[1] = 1/(1 - 1/(30 mu^2 + 16 mu + 13)) exactly, -> 13/12 for the Lorentz
     gas (mu -> 0) and -> 1 for the Rayleigh gas (mu -> oo), symbolically."""
-    scene = model.elastic_bath_free_scene()
+    scene = scenes.elastic_bath_free_scene()
     mu = next(p.symbol for p in scene.inputs if p.symbol.name == "mu")
     ratio = sp.simplify(_inline(scene, "D0_2") / _inline(scene, "D0_1"))
     assert sp.simplify(ratio - 1 / (1 - 1 / (30 * mu**2 + 16 * mu + 13))) == 0
@@ -94,7 +94,7 @@ def test_finite_density_elastic_and_equivalent_modules_match_the_general_scene()
 
 def test_elastic_limit_keeps_delta_theta_finite():
     """alpha = alpha0 = 1: theta = tau0 = 1 but Delta_theta0 (a 0/0 of d1) stays finite."""
-    scene = model.elastic_scene()
+    scene = scenes.elastic_scene()
     names = {s.name.name for s in scene.steps}
     assert "Delta_theta0" in names and "u_theta" not in names and "tau0" not in names
     from sonine_gen.generated import limits_elastic_d3 as FE
@@ -122,8 +122,8 @@ def test_mass_ratio_leading_orders_converge_to_the_full_elastic_coefficients(suf
     for m in mus:
         full = FE.evaluate(mu=m, **p)
         asym = MR.evaluate(mu=m, **p)
-        errs.append({k: np.max(np.abs(asym[f"{k}_{suffix}"] / full[k] - 1)) for k in model.COEFFICIENTS})
-    for k in model.COEFFICIENTS:
+        errs.append({k: np.max(np.abs(asym[f"{k}_{suffix}"] / full[k] - 1)) for k in scenes.COEFFICIENTS})
+    for k in scenes.COEFFICIENTS:
         assert errs[1][k] < 5e-2 and errs[1][k] < errs[0][k] / rate, (k, errs[0][k], errs[1][k])
 
 

@@ -26,7 +26,7 @@ from sonine_gen.generated import segregation_d3, tracer_d3
 from sonine_gen.engine.scene import Def, Param, Root, Scene
 from sonine_gen.runtime.sweep import sample_box
 
-from _model import model
+from derivations import scenes
 from sonine_gen.validation.accuracy import term_scale
 
 TOL_REGULAR = 1e-12
@@ -40,7 +40,7 @@ def cache(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def general_source():
-    return ccodegen.c_source(model.general_scene(), "tests/test_compiled.py")
+    return ccodegen.c_source(scenes.general_scene(), "tests/test_compiled.py")
 
 
 @pytest.fixture(scope="module")
@@ -97,14 +97,14 @@ def test_general_scene_matches_numpy(general_source, cache, points):
 def test_general_scene_with_libm_pow(cache, points):
     """pow(x, 2.5) instead of x*x*sqrt(x) (the numpy module's products): other roundings, the
     same tolerances."""
-    src = ccodegen.c_source(model.general_scene(), "tests", expand_powers=False)
+    src = ccodegen.c_source(scenes.general_scene(), "tests", expand_powers=False)
     assert src.count("pow(") > 10
     ev = compiled.load_source(src, cache=cache)
     _check_against_numpy(ev(**points), tracer_d3.evaluate(**points), points, bitwise=False)
 
 
 def test_segregation_scene_matches_numpy(cache, points):
-    ev = compiled.load_source(ccodegen.c_source(model.segregation_scene(), "tests"), cache=cache)
+    ev = compiled.load_source(ccodegen.c_source(scenes.segregation_scene(), "tests"), cache=cache)
     assert ev.OUTPUT_KEYS == segregation_d3.OUTPUT_KEYS
     _check_against_numpy(ev(**points), segregation_d3.evaluate(**points), points)
 
@@ -143,7 +143,7 @@ def test_broadcasting_and_positional_arguments(general_source, cache):
 
 
 def test_c_source_is_deterministic(general_source):
-    again = ccodegen.c_source(model.general_scene(), "tests/test_compiled.py")
+    again = ccodegen.c_source(scenes.general_scene(), "tests/test_compiled.py")
     assert again == general_source
     head = general_source.splitlines()[:5]
     assert "GENERATED FILE - DO NOT EDIT" in head[1] and "SymPy" in head[2] and "tracer_d3" in head[2]

@@ -9,14 +9,14 @@ import pytest
 
 
 from reports import limits_table as LT
-from derivations import model
+from derivations import scenes
 from sonine_gen.validation import paper
 EXPECTED = {"4.14.2": "ERRATUM E8", "4.18": "ERRATUM E4"}
 
 
 @pytest.fixture(scope="module")
 def state():
-    return model.dilute_scene(), {}
+    return scenes.dilute_scene(), {}
 
 
 @pytest.mark.parametrize("case", LT.CASES, ids=lambda c: c[0])
