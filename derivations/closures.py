@@ -19,6 +19,7 @@ from sonine_gen.engine.symbols import alpha, alpha0, d, lam, mu, omega, phi, tex
 
 pi = sp.pi
 
+
 def R(s: str) -> sp.Rational:
     """Exact decimal constant of a closure (e.g. the fit coefficients of 2.22)."""
     return sp.Rational(s)

@@ -30,8 +30,8 @@ class HCSPrefactor(NamedTuple):
 
 
 def hcs_prefactor(m, beta_) -> HCSPrefactor:
-    """The prefactor of 2.27 the start of the tau0 root rests on (tests/test_derivations_identities.py
-    checks it against the engine's zeta0*)."""
+    """The prefactor of 2.27 the start of the tau0 root rests on (checked against the engine's
+    zeta0* in tests/derivations/test_derivations_identities.py)."""
     S, d = m.S, sp.Integer(m.dim)
     M, M0, chi0 = S["M"], S["M0"], S["chi0"]
     c = (1 + alpha0) / 2
@@ -42,7 +42,7 @@ def hcs_prefactor(m, beta_) -> HCSPrefactor:
 def phi_dtau0_implicit(t0, zeta, zeta0, beta_dzeta0, phi_dlnchi, phi_dlnchi0) -> sp.Expr:
     """phi d tau0/d phi at fixed T from F = tau0 (zeta* - zeta0*) = 0 (implicit function
     theorem; phi enters through chi and chi0, zeta* ~ chi, zeta0* ~ chi0).  The build uses
-    the same in a fixed arrangement (tests/test_derivations_identities.py)."""
+    the same in a fixed arrangement (tests/derivations/test_derivations_identities.py)."""
     z, z0 = real("_zeta"), real("_zeta0")
     F = t0 * (z - z0)
     dF_dt0 = -t0 * (-beta_dzeta0 / t0)  # d zeta0*/d tau0 = -(beta/tau0) d zeta0*/d beta

@@ -27,7 +27,7 @@ Where each ingredient comes from, and how it is checked (tests/ and docs/errata.
 * host coefficients a*, c* (a5-a7): inputs from the host's own theory (GGG19a), which
   needs the host's integral equations (not derived here);
 * the rewrites for floating point (tau0 residual in x, s0 form, the 2.27 bracket): proved
-  to be the same functions in ``tests/test_derivations_identities.py``.
+  to be the same functions in ``tests/derivations/test_derivations_identities.py``.
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ derived, not typed), with the linear relaxation rates of theta and tau0 (docs/re
 
 Stages: :func:`steady_state` (the roots) before ``tracer.collision_frequencies`` (which
 defines zeta0* and beta d zeta0*/d beta at the root), :func:`derivatives` after it.  The
-identities the rewrites rest on are proved in tests/test_derivations_identities.py.
+identities the rewrites rest on are proved in tests/derivations/test_derivations_identities.py.
 """
 
 from __future__ import annotations
@@ -103,7 +103,7 @@ def tau0_residual(m, zeta0_of_beta, beta_, x, gamma0_, u) -> Tau0Residual:
     u (u + 2) and the bracket of 2.27 formed from x without cancellation (elastic_bracket)."""
     one_m_alpha0 = m.S["one_m_alpha0"]
     zeta0_x = elastic_bracket(zeta0_of_beta, m, beta_, x, 1 + x).subs(beta_, mu / (1 + x))
-    # the residual is P(x) [(1 - alpha0) + a x] + 2 gamma0* (x - u(u+2)) with P = K
+    # for the guess: the residual is P(x) [(1 - alpha0) + a x] + 2 gamma0* (x - u(u+2)) with P = K
     # sqrt(1 + (1 + x)/mu) slowly varying (2.27); with P frozen at the start it is linear in x
     a_lin = one_m_alpha0 + (1 + alpha0) * m.S["M0"]
     P_x = sp.factor((1 + x) * zeta0_x / (one_m_alpha0 + a_lin * x))

@@ -24,11 +24,12 @@ FREQUENCY_LABELS = {"nu1": "b3", "nu2": "b4", "nu3": "b5", "nu4": "b11", "nu5": 
 
 def in_s0(e, m, beta, s0):
     """Every sum in ``e`` that contains M, rewritten as a polynomial in beta and s0 = 2 -
-    M (1 + beta)(1 + alpha0) (M eliminated; the same function, tests/test_derivations_identities.py).
-    In these variables the collision frequencies of Appendix C lose their cancellations: e.g. the
-    bracket of nu5* is 4 s0^2 - 2 s0 + 1 + 5 beta s0 (> 0), whereas in M and beta it is a
-    difference of O(beta) terms for a heavy tracer (relative error eps beta, 5e-11 at mu =
-    1e4, before; docs/accuracy.md)."""
+    M (1 + beta)(1 + alpha0) (M eliminated; the same function:
+    tests/derivations/test_derivations_identities.py).  In these variables the collision
+    frequencies of Appendix C lose their cancellations: e.g. the bracket of nu5* is
+    4 s0^2 - 2 s0 + 1 + 5 beta s0 (> 0), whereas in M and beta it is a difference of O(beta)
+    terms for a heavy tracer (relative error eps beta, 5e-11 at mu = 1e4, before;
+    docs/accuracy.md)."""
     M = m.S["M"]
     M_of_s = (2 - s0) / ((1 + alpha0) * (1 + beta))
 
