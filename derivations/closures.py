@@ -3,7 +3,7 @@ contact values 5.1-5.2, the chemical potential 5.3, the drag functions 2.10, 2.2
 their phi-derivatives, for the general (d = 3), dilute, disk (d = 2) and dry models.
 
 The closures are transcribed, not derived (they are models, not results).  A closure is a
-dict of SymPy expressions in the inputs (keys chi, chi0, lam, lam0_over_lam, phi_dln*,
+dict of SymPy expressions in the inputs (keys chi, chi0, lam, lam0_over_lam(_m1), phi_dln*,
 pstar, dpstar, phi_dmu0, phi); :func:`closure_steps` and :func:`drag_steps` make steps of
 them in a model under construction (``derivations.steps``).
 """
@@ -144,6 +144,11 @@ def general_closure(named: bool = True) -> dict[str, sp.Expr]:
         "R0": R0,
         "lam": lam_n,
         "lam0_over_lam": omega / mu * R0 / Rs,  # 3.10b
+        # lambda0/lambda - 1 = [omega (R0 - R) + (omega - mu) R]/(mu R) with R0 - R through
+        # omega - 1 (2.21): exact differences of inputs, not (omega/mu)(R0/R) - 1, which loses
+        # eps/(lambda0/lambda - 1) of D_U* near mu = omega = 1 (2.5e-10 at mu = 1 + 1e-6)
+        "lam0_over_lam_m1": (omega * (Rs - 1) * (omega - 1) * (1 + (1 - a_e) * omega) + (omega - mu) * Rs)
+                            / (mu * Rs),
         "phi_dlnchi": phi_dln(chi_e),
         "phi_dlnchi0": phi_dln(chi0_e),
         "phi_dlnR": phi_dln(Rs, chain),
@@ -199,6 +204,7 @@ def disk_closure() -> dict[str, sp.Expr]:
         "chi0": chi02,
         "lam": lam,
         "lam0_over_lam": LAM0 / lam,
+        "lam0_over_lam_m1": (LAM0 - lam) / lam,
         "phi_dlnchi": UNDEFINED, "phi_dlnchi0": UNDEFINED, "phi_dlnR": UNDEFINED,
         "phi_dlnlam": UNDEFINED, "phi_dlnlam0": UNDEFINED, "dpstar": UNDEFINED, "phi_dmu0": UNDEFINED,
         "pstar": 1 + chi2 * phi * (1 + alpha),  # 3.15 with d = 2

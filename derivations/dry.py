@@ -101,4 +101,5 @@ def build_dry(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     out["detT_1"] = define("detT_1", sysT.determinant(1), latex=r"\det{}_T[1]")  # pole of D^T*[1] at 0
     tracer.segregation(m, out, 1, DT1, D01, D1)
     stages = SimpleNamespace(hcs=hcs, frequencies=fr, zeta0_of_beta=zeta0_of_beta, beta_=beta_)
-    return SimpleNamespace(steps=m.steps, outputs=out, symbols=S, systems={"DT": sysT, "D0": sys0}, stages=stages)
+    return SimpleNamespace(steps=m.steps, outputs=out, symbols=S, systems={"DT": sysT, "D0": sys0}, stages=stages,
+                           rewrites=tuple(m.rewrites))

@@ -53,4 +53,5 @@ def build(closure: dict[str, sp.Expr], dim: int = 3) -> SimpleNamespace:
     hc = host.host_coefficients(m, ss, drag)
     tr = tracer.transport(m, ss, der, hc)
     stages = SimpleNamespace(drag=drag, steady=ss, frequencies=fr, derivatives=der, host=hc)
-    return SimpleNamespace(steps=m.steps, outputs=tr.outputs, symbols=m.S, systems=tr.systems, stages=stages)
+    return SimpleNamespace(steps=m.steps, outputs=tr.outputs, symbols=m.S, systems=tr.systems, stages=stages,
+                           rewrites=tuple(m.rewrites))

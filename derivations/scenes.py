@@ -38,7 +38,7 @@ phi*Delta_phi0, which stays finite because phi dln(lambda)/dphi -> -1."""
 def general_scene() -> Scene:
     ns = build(general_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
-    return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs))
+    return Scene("tracer_d3", GENERAL_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs), ns.rewrites)
 
 
 DRY_DOC = """Dry granular mixture (no gas phase), tracer limit, d = 3, first Sonine approximation.
@@ -54,7 +54,7 @@ is the elastic molecular mixture (the suspension scene with gamma* = gamma0* = 0
 def dry_scene() -> Scene:
     ns = build_dry(dry_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "phi")]
-    return Scene("tracer_dry_d3", DRY_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs))
+    return Scene("tracer_dry_d3", DRY_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs), ns.rewrites)
 
 
 SEGREGATION_KEYS = ["theta", "tau0", "gamma", "gamma0", "zeta", "nu1", "D0_1", "D_1", "DT_1", "relax_ratio", "Phi",
@@ -68,7 +68,7 @@ def segregation_scene() -> Scene:
     the validity inputs; nu2..nu6, the host's a*, c* and the 2x2 systems are pruned."""
     g = general_scene()
     return Scene("segregation_d3", SEGREGATION_DOC, g.inputs, g.steps, {k: g.outputs[k] for k in SEGREGATION_KEYS},
-                 outputs.docs(SEGREGATION_KEYS))
+                 outputs.docs(SEGREGATION_KEYS), g.rewrites)
 
 
 STATE_KEYS = ["chi", "chi0", "R", "R0", "theta", "tau0", "gamma", "gamma0", "relax_A", "relax_C"]
@@ -85,7 +85,7 @@ def state_scene() -> Scene:
     the runtime and the simulation take these from generated code, never from the reference."""
     g = general_scene()
     outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_KEYS}
-    return Scene("state_d3", STATE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_KEYS))
+    return Scene("state_d3", STATE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_KEYS), g.rewrites)
 
 
 SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
@@ -108,14 +108,14 @@ def disk_scene() -> Scene:
         Param(phi, 0.0, 0.8, doc="solid area fraction (2.9, d = 2); the contact values diverge at 1"),
         PARAMS["lam"], PARAMS["lam0"]]
     kept = {k: v for k, v in ns.outputs.items() if not k.startswith(("D_", "Lambda", "xi", "Phi"))}
-    return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, kept, outputs.docs(kept))
+    return Scene("tracer_d2", DISK_DOC, inputs, ns.steps, kept, outputs.docs(kept), ns.rewrites)
 
 
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent
 def dilute_scene() -> Scene:
     ns = build(dilute_closure())
     inputs = [PARAMS[k] for k in ("mu", "omega", "alpha", "alpha0", "lam")]
-    return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs))
+    return Scene("tracer_dilute_d3", DILUTE_DOC, inputs, ns.steps, ns.outputs, outputs.docs(ns.outputs), ns.rewrites)
 
 
 @lru_cache(maxsize=None)  # scenes are not mutated; limits reuse their parent

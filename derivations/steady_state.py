@@ -28,10 +28,12 @@ pi = sp.pi
 def zeta_steps(m):
     """zeta* (2.17) and zeta0*(beta) from the engine (2.25); returns (zeta, zeta0 of _beta, _beta)."""
     d = sp.Integer(m.dim)
-    # 1 - alpha^2 as (1 - alpha)(1 + alpha): 1 - alpha is exact in floating point near 1
-    # (Sterbenz), 1 - alpha**2 loses eps/(1 - alpha^2) of zeta* (5e-9 at 1 - alpha = 1e-8)
     zeta = m.define("zeta", sp.sqrt(2) * pi ** ((d - 1) / 2) / (d * sp.gamma(d / 2)) * m.S["chi"]
-                    * (1 - alpha) * (1 + alpha), "2.17", latex=r"\zeta^*")
+                    * (1 - alpha**2), "2.17", latex=r"\zeta^*")
+    # 1 - alpha is exact in floating point near 1 (Sterbenz), 1 - alpha**2 loses
+    # eps/(1 - alpha^2) of zeta* (5e-9 at 1 - alpha = 1e-8)
+    m.rewrite("one_minus_alpha_squared", "1 - alpha^2 as (1 - alpha)(1 + alpha) in zeta* (2.17)",
+              lambda e: e.replace(lambda z: z == 1 - alpha**2, lambda z: (1 - alpha) * (1 + alpha)), ["zeta"])
     beta_ = pos("_beta")
     return zeta, m.engine(collision.frequencies()["zeta0"]).xreplace({pos("beta"): beta_}), beta_
 

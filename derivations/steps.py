@@ -11,6 +11,7 @@ import sympy as sp
 
 from derivations import collision
 from derivations.closures import pos, real, sbar_
+from sonine_gen.engine.rewriting import Rewrite
 from sonine_gen.engine.scene import Def
 
 
@@ -22,12 +23,21 @@ class Steps:
         self.S: dict[str, sp.Symbol] = {}
         self.closure, self.dim = closure, dim
         self.M0sym = pos("M0")
+        #: the numerical rewrites of the model's steps (sonine_gen.engine.rewriting), in the
+        #: order they are applied; the scenes carry them
+        self.rewrites: list[Rewrite] = []
 
     def define(self, name, expr, label="", doc="", latex="", kind=real, aid=False):
         sym = kind(name)
         self.steps.append(Def(sym, sp.sympify(expr), doc=doc, label=label, latex=latex, aid=aid))
         self.S[name] = sym
         return sym
+
+    def rewrite(self, name: str, doc: str, value, steps) -> Rewrite:
+        """Register a numerical rewrite of the named steps (applied by Scene.rewritten)."""
+        rw = Rewrite(name, doc, value, tuple(steps))
+        self.rewrites.append(rw)
+        return rw
 
     def engine(self, e):
         """An expression of derivations/collision.py in this model's symbols (d = dim); the

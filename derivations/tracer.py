@@ -57,23 +57,19 @@ def collision_frequencies(m, t0, zeta0_of_beta, beta_, x=None) -> Frequencies:
     m.define("beta", mu / t0, "2.28", latex=r"\beta", kind=pos)
     beta = m.S["beta"]
     s0 = None
-    if x is None:
-        def form(e):
-            return e
-    else:
+    if x is not None:
         s0 = m.define("s0", m.S["one_m_alpha0"] + (1 + alpha0) * m.M0sym * x / t0,
                       latex="s_0", doc="2 - M (1 + beta)(1 + alpha0), the bracket of 2.27 (elastic_bracket)")
-
-        def form(e):
-            return in_s0(e, m, beta, s0)
+        m.rewrite("s0_polynomials", "zeta0*, beta d zeta0*/d beta and nu1*..nu6* as polynomials in beta and s0",
+                  lambda e: in_s0(e, m, beta, s0), ["zeta0", "beta_dzeta0", *FREQUENCY_LABELS])
     raw = {"zeta0": zeta0_of_beta.subs(beta_, beta),
            "beta_dzeta0": (beta_ * sp.diff(zeta0_of_beta, beta_)).subs(beta_, beta)}
-    m.define("zeta0", form(raw["zeta0"]), "2.25", latex=r"\zeta_0^*")
-    m.define("beta_dzeta0", form(raw["beta_dzeta0"]), latex=r"\beta\partial_\beta\zeta_0^*")
+    m.define("zeta0", raw["zeta0"], "2.25", latex=r"\zeta_0^*")
+    m.define("beta_dzeta0", raw["beta_dzeta0"], latex=r"\beta\partial_\beta\zeta_0^*")
     fr = collision.frequencies()
     for k in FREQUENCY_LABELS:
         raw[k] = m.engine(fr[k])
-        m.define(k, form(raw[k]), FREQUENCY_LABELS[k], latex=rf"\nu_{k[-1]}^*")
+        m.define(k, raw[k], FREQUENCY_LABELS[k], latex=rf"\nu_{k[-1]}^*")
     return Frequencies(beta, s0, raw)
 
 
@@ -134,7 +130,14 @@ def transport(m, ss, der, hc) -> Transport:
     host = {hc.a_star: 2, hc.c_star: 2}
     sysT = SonineSystem(thermal, sp.Matrix([X1 - t0**2 * nu3 * hc.a_star, X2 - nu6 * hc.a_star]), host)
     sys0 = SonineSystem(tracer, sp.Matrix([t0, 0]), host)
-    sysU = SonineSystem(tracer, sp.Matrix([ss.gamma0 - ss.gamma, 0]), host)
+    # the source of D_U* (3.9): gamma0* - gamma* = gamma* (lambda0/lambda - 1), formed from
+    # exact differences of the inputs (closure key lam0_over_lam_m1) by the rewrite below
+    dU = define("gamma0_m_gamma", ss.gamma0 - ss.gamma, "3.9", latex=r"\gamma_0^*-\gamma^*")
+    m.rewrite("drag_difference", "gamma0* - gamma* as gamma* (lambda0/lambda - 1) with lambda0/lambda - 1 "
+              "from exact differences of the inputs (closures: lam0_over_lam_m1)",
+              lambda e: e.replace(lambda z: z == ss.gamma0 - ss.gamma,
+                                  lambda z: ss.gamma * m.closure["lam0_over_lam_m1"]), ["gamma0_m_gamma"])
+    sysU = SonineSystem(tracer, sp.Matrix([dU, 0]), host)
 
     DT1 = define("DT_1", sysT.truncation(1)[0], "4.11", latex=r"D^{T*}[1]")
     DT2, a02 = sysT.truncation(2)

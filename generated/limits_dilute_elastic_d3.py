@@ -55,7 +55,7 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'limits_dilute_elastic_d3'
-OPERATION_COUNT = 238  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 239  # SymPy count_ops of the emitted steps
 
 #: input name -> (low, high, meaning)
 PARAMS = {
@@ -122,33 +122,33 @@ def _block(mu, omega, lam):
     M = _c0_1
     M0 = _c0_1*mu
     _c0_2 = mu**(-1.0)
-    lambda0 = _c0_2*lam*omega  # 3.10b
-    _c0_3 = numpy.sqrt(_c0_0)
-    _c0_4 = numpy.sqrt(numpy.pi)
-    _c0_5 = _c0_4*(omega + 1)**2
-    _c0_6 = numpy.sqrt(mu)
-    _c0_7 = M/_c0_6
-    _c0_8 = _c0_5*_c0_7
-    P_start = (2/3)*_c0_3*_c0_8
-    _c0_9 = _c0_5/(_c0_0*numpy.sqrt(_c0_0))
-    beta_dzeta0 = -4/3*_c0_6*_c0_9
-    _c0_10 = _c0_3**(-1.0)
-    _c0_11 = _c0_10*_c0_8
-    nu2 = (1/3)*_c0_11  # b4
-    _c0_12 = M**2*(mu*mu*numpy.sqrt(mu))/M0
-    nu3 = -1/3*_c0_10*_c0_12*_c0_5  # b5
-    nu4 = (1/15)*_c0_7*_c0_9*(30*mu**2 + 16*mu + 13)  # b11
-    nu5 = (2/15)*_c0_11  # b12
-    nu6 = -9/5*_c0_12*_c0_9  # b13
-    _c0_13 = -lam + lambda0
+    _c0_3 = _c0_2*lam
+    lambda0 = _c0_3*omega  # 3.10b
+    _c0_4 = numpy.sqrt(_c0_0)
+    _c0_5 = numpy.sqrt(numpy.pi)
+    _c0_6 = _c0_5*(omega + 1)**2
+    _c0_7 = numpy.sqrt(mu)
+    _c0_8 = M/_c0_7
+    _c0_9 = _c0_6*_c0_8
+    P_start = (2/3)*_c0_4*_c0_9
+    _c0_10 = _c0_6/(_c0_0*numpy.sqrt(_c0_0))
+    beta_dzeta0 = -4/3*_c0_10*_c0_7
+    _c0_11 = _c0_4**(-1.0)
+    _c0_12 = _c0_11*_c0_9
+    nu2 = (1/3)*_c0_12  # b4
+    _c0_13 = M**2*(mu*mu*numpy.sqrt(mu))/M0
+    nu3 = -1/3*_c0_11*_c0_13*_c0_6  # b5
+    nu4 = (1/15)*_c0_10*_c0_8*(30*mu**2 + 16*mu + 13)  # b11
+    nu5 = (2/15)*_c0_12  # b12
+    nu6 = -9/5*_c0_10*_c0_13  # b13
     _c0_14 = 2*lam
     _c0_15 = beta_dzeta0 - 2*lambda0
-    Delta_theta0 = 2*_c0_13/(_c0_14 + _c0_15)  # d4
+    Delta_theta0 = 2*(-lam + lambda0)/(_c0_14 + _c0_15)  # d4
     relax_A = -_c0_14
     relax_C = _c0_15
     relax_ratio = relax_C/relax_A
     _c0_16 = numpy.sqrt(2)
-    a_star = 15/(16*_c0_16*_c0_4 + 15*lam)  # a5
+    a_star = 15/(16*_c0_16*_c0_5 + 15*lam)  # a5
     L11 = P_start + lambda0
     L22 = 3*lambda0 + nu4
     shift_T = _c0_14
@@ -156,6 +156,7 @@ def _block(mu, omega, lam):
     X1 = Delta_theta0 + _c0_17 - _c0_2 + _c0_2/M  # b16
     _c0_18 = M*mu
     X2 = _c0_18*(Delta_theta0*_c0_18 - M + 1)/M0**2  # b17
+    gamma0_m_gamma = _c0_3*(-mu + omega)  # 3.9
     _c0_19 = L11 - shift_T
     DT_1 = X1/_c0_19  # 4.11
     _c0_20 = nu2*nu5
@@ -167,8 +168,8 @@ def _block(mu, omega, lam):
     _c0_24 = -_c0_20 + _c0_21
     _c0_25 = L22/_c0_24
     D0_2 = _c0_25  # b20
-    DU_1 = _c0_13*_c0_23  # 4.14
-    DU_2 = _c0_13*_c0_25  # b25
+    DU_1 = _c0_23*gamma0_m_gamma  # 4.14
+    DU_2 = _c0_25*gamma0_m_gamma  # b25
     Y1_1 = _c0_17  # b21
     D_1 = Y1_1*_c0_23  # 4.13
     D_2 = Y1_1*_c0_25  # b22

@@ -232,6 +232,7 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     _c2_37 = 2*M
     _c2_38 = _c2_37*alpha0
     X2 = (3/2)*(M*M*M)*_c2_21*_c2_23*_c2_3**2*_c2_34*(_c2_37*beta + _c2_37 + _c2_38*beta + _c2_38 - 3) + _c2_32*_c2_35*_c2_36  # b17
+    gamma0_m_gamma = gamma*(-lam + lam0)/lam  # 3.9
     _c2_39 = L11 - shift_T
     DT_1 = X1/_c2_39  # 4.11
     _c2_40 = L12*L21
@@ -240,10 +241,10 @@ def _block(mu, omega, alpha, alpha0, phi, lam, lam0):
     _c2_42 = L11**(-1.0)
     D0_1 = _c2_42*tau0  # 4.12
     _c2_43 = L11*L22 - _c2_40
-    _c2_44 = _c2_43**(-1.0)
-    D0_2 = L22*_c2_44*tau0  # b20
-    DU_1 = _c2_42*(-gamma + gamma0)  # 4.14
-    DU_2 = _c2_44*(-L22*gamma + L22*gamma0)  # b25
+    _c2_44 = L22/_c2_43
+    D0_2 = _c2_44*tau0  # b20
+    DU_1 = _c2_42*gamma0_m_gamma  # 4.14
+    DU_2 = _c2_44*gamma0_m_gamma  # b25
     detT_1 = _c2_39
     detT_2 = _c2_41
     det0_2 = _c2_43

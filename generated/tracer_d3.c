@@ -57,7 +57,7 @@
  *   31: Lambda_2
  *   32: Lambda_g_2
  *
- * Operations: 1120 (SymPy count_ops of the emitted steps).
+ * Operations: 1140 (SymPy count_ops of the emitted steps).
  * Powers: products up to |exponent| 6, else pow.
  */
 
@@ -293,46 +293,49 @@ int tracer_d3_evaluate(long n, const double *const *in, double *const *out)
         const double _c2_51 = 2.0*M;
         const double _c2_52 = _c2_51*alpha0;
         const double X2 = (12.0/5.0)*(M*M*M)*_c2_20*_c2_24*(_c2_3*_c2_3)*_c2_47*(_c2_51*beta + _c2_51 + _c2_52*beta + _c2_52 - 3.0) + _c2_45*_c2_49*_c2_50;  /* b17 */
-        const double _c2_53 = L11 - shift_T;
-        const double DT_1 = X1/_c2_53;  /* 4.11 */
-        const double _c2_54 = L12*L21;
-        const double _c2_55 = L11*L22 - L11*shift_T - L22*shift_T - _c2_54 + (shift_T*shift_T);
-        const double _c2_56 = (1.0/_c2_55);
-        const double _c2_57 = _c2_43*nu3;
-        const double _c2_58 = _c2_57*a_star;
-        const double DT_2 = _c2_56*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_58 - X1*shift_T + _c2_43*a_star*nu3*shift_T);  /* b18 */
-        const double _c2_59 = a_star*nu6;
-        const double a0_2 = _c2_56*(L11*X2 - L11*_c2_59 - L21*X1 + L21*_c2_58 - X2*shift_T + _c2_59*shift_T);  /* b22.3 */
-        const double _c2_60 = (1.0/L11);
-        const double D0_1 = _c2_60*tau0;  /* 4.12 */
-        const double _c2_61 = L11*L22 - _c2_54;
-        const double _c2_62 = (1.0/_c2_61);
-        const double D0_2 = L22*_c2_62*tau0;  /* b20 */
-        const double DU_1 = _c2_60*(-gamma + gamma0);  /* 4.14 */
-        const double DU_2 = _c2_62*(-L22*gamma + L22*gamma0);  /* b25 */
-        const double _c2_63 = (1.0/2.0)*_c2_4*_c2_48*_c2_5*phi_dmu0 - dpstar*mu + phi_Delta_phi0;
-        const double Y1_1 = DT_1*Phi_n + _c2_63;  /* b21 */
-        const double Y1_2 = DT_2*Phi_n + _c2_63;  /* b22.1 */
-        const double _c2_64 = M*alpha0;
-        const double _c2_65 = M + _c2_49 + _c2_64*beta + _c2_64;
-        const double Y2_2 = Phi_n*a0_2 + (3.0/10.0)*_c2_21*_c2_3*beta*phi_dmu0*(_c2_65 - 2.0)*(_c2_65 - 1.0) + _c2_46*phi_Delta_phi0;  /* b22.2 */
-        const double D_1 = Y1_1*_c2_60;  /* 4.13 */
-        const double D_2 = _c2_62*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_57*c_star);  /* b22 */
-        const double detT_1 = _c2_53;
-        const double detT_2 = _c2_55;
-        const double det0_2 = _c2_61;
-        const double _c2_66 = (1.0/4.0)*_c2_40/mu;
-        const double decay_1 = D0_1*_c2_66;  /* 6.7 */
-        const double decay_2 = D0_2*_c2_66;  /* 6.7 */
-        const double _c2_67 = D0_1 + D_1;
-        const double _c2_68 = (1.0/dpstar);
-        const double _c2_69 = _c2_68/D0_1;
-        const double Lambda_1 = _c2_69*(DT_1*dpstar - _c2_67*pstar);  /* 8.3 */
-        const double Lambda_g_1 = -_c2_67*_c2_69;  /* 8.3 */
-        const double _c2_70 = D0_2 + D_2;
-        const double _c2_71 = _c2_68/D0_2;
-        const double Lambda_2 = _c2_71*(DT_2*dpstar - _c2_70*pstar);  /* 8.3 */
-        const double Lambda_g_2 = -_c2_70*_c2_71;  /* 8.3 */
+        const double _c2_53 = (1.0/mu);
+        const double gamma0_m_gamma = _c2_53*gamma*(R*(-mu + omega) + omega*(R - 1.0)*(omega - 1.0)*(omega*((5669.0/500.0)*(phi*phi*phi) - 1137.0/125.0*(phi*phi) + (133.0/50.0)*phi) + 1.0))/R;  /* 3.9 */
+        const double _c2_54 = L11 - shift_T;
+        const double DT_1 = X1/_c2_54;  /* 4.11 */
+        const double _c2_55 = L12*L21;
+        const double _c2_56 = L11*L22 - L11*shift_T - L22*shift_T - _c2_55 + (shift_T*shift_T);
+        const double _c2_57 = (1.0/_c2_56);
+        const double _c2_58 = _c2_43*nu3;
+        const double _c2_59 = _c2_58*a_star;
+        const double DT_2 = _c2_57*(-L12*X2 + L12*a_star*nu6 + L22*X1 - L22*_c2_59 - X1*shift_T + _c2_43*a_star*nu3*shift_T);  /* b18 */
+        const double _c2_60 = a_star*nu6;
+        const double a0_2 = _c2_57*(L11*X2 - L11*_c2_60 - L21*X1 + L21*_c2_59 - X2*shift_T + _c2_60*shift_T);  /* b22.3 */
+        const double _c2_61 = (1.0/L11);
+        const double D0_1 = _c2_61*tau0;  /* 4.12 */
+        const double _c2_62 = L11*L22 - _c2_55;
+        const double _c2_63 = (1.0/_c2_62);
+        const double _c2_64 = L22*_c2_63;
+        const double D0_2 = _c2_64*tau0;  /* b20 */
+        const double DU_1 = _c2_61*gamma0_m_gamma;  /* 4.14 */
+        const double DU_2 = _c2_64*gamma0_m_gamma;  /* b25 */
+        const double _c2_65 = (1.0/2.0)*_c2_4*_c2_48*_c2_5*phi_dmu0 - dpstar*mu + phi_Delta_phi0;
+        const double Y1_1 = DT_1*Phi_n + _c2_65;  /* b21 */
+        const double Y1_2 = DT_2*Phi_n + _c2_65;  /* b22.1 */
+        const double _c2_66 = M*alpha0;
+        const double _c2_67 = M + _c2_49 + _c2_66*beta + _c2_66;
+        const double Y2_2 = Phi_n*a0_2 + (3.0/10.0)*_c2_21*_c2_3*beta*phi_dmu0*(_c2_67 - 2.0)*(_c2_67 - 1.0) + _c2_46*phi_Delta_phi0;  /* b22.2 */
+        const double D_1 = Y1_1*_c2_61;  /* 4.13 */
+        const double D_2 = _c2_63*(-L12*Y2_2 + L12*c_star*nu6 + L22*Y1_2 - L22*_c2_58*c_star);  /* b22 */
+        const double detT_1 = _c2_54;
+        const double detT_2 = _c2_56;
+        const double det0_2 = _c2_62;
+        const double _c2_68 = (1.0/4.0)*_c2_40*_c2_53;
+        const double decay_1 = D0_1*_c2_68;  /* 6.7 */
+        const double decay_2 = D0_2*_c2_68;  /* 6.7 */
+        const double _c2_69 = D0_1 + D_1;
+        const double _c2_70 = (1.0/dpstar);
+        const double _c2_71 = _c2_70/D0_1;
+        const double Lambda_1 = _c2_71*(DT_1*dpstar - _c2_69*pstar);  /* 8.3 */
+        const double Lambda_g_1 = -_c2_69*_c2_71;  /* 8.3 */
+        const double _c2_72 = D0_2 + D_2;
+        const double _c2_73 = _c2_70/D0_2;
+        const double Lambda_2 = _c2_73*(DT_2*dpstar - _c2_72*pstar);  /* 8.3 */
+        const double Lambda_g_2 = -_c2_72*_c2_73;  /* 8.3 */
         out[0][i] = theta;  /* theta */
         out[1][i] = tau0;  /* tau0 */
         out[2][i] = gamma;  /* gamma */

@@ -40,5 +40,5 @@ def test_a_false_rewrite_fails_its_check():
 
 def test_a_rule_that_stops_matching_raises():
     stale = Rewrite("stale", "", lambda e: e, ("y",))
-    with pytest.raises(ValueError, match="does not change step 'y'"):
+    with pytest.raises(ValueError, match="changes none of its steps"):
         _scene([stale]).pruned()

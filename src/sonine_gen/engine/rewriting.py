@@ -5,8 +5,8 @@ float64 evaluates without cancellation: (1 - alpha)(1 + alpha) for 1 - alpha^2, 
 collision frequencies as polynomials in s0, gamma0* - gamma* through R0 - R.  Each carries
 its equivalence check; a scene lists the rewrites it uses, and :meth:`Scene.rewritten`
 applies them once, before pruning, so that the evaluation plan of every printer and the
-formula sheet see the same expressions.  A rewrite that no longer changes one of its steps
-raises (a query that silently stops matching would silently lose the accuracy).
+formula sheet see the same expressions.  A rewrite that changes none of its steps raises
+(a query that silently stops matching would silently lose the accuracy).
 """
 
 from __future__ import annotations
@@ -55,24 +55,27 @@ class Rewrite:
 
 def apply(rewrites, steps, scene_name: str):
     """``steps`` with every rewrite applied to its named steps; returns (steps, applied) with
-    ``applied`` a list of (rewrite, step name, before, after).  ValueError when a rewrite does
-    not change a step it names."""
+    ``applied`` a list of (rewrite, step name, before, after) for the steps it changed.
+    ValueError when a rewrite changes none of the scene's steps it names."""
     from sonine_gen.engine.scene import Def, Root
 
     by_name = {s.name.name: i for i, s in enumerate(steps)}
     steps = list(steps)
     applied = []
     for rw in rewrites:
-        for name in rw.steps:
-            if name not in by_name:
-                continue  # the scene does not have this step (a pruned or restricted variant)
+        present = [n for n in rw.steps if n in by_name]  # a pruned or restricted variant may lack some
+        changed = 0
+        for name in present:
             i = by_name[name]
             s = steps[i]
             before = s.expr if isinstance(s, Def) else s.residual
             after = rw(before)
             if after == before:
-                raise ValueError(f"{scene_name}: rewrite {rw.name!r} does not change step {name!r}")
+                continue
             steps[i] = Def(s.name, after, s.doc, s.label, s.latex, s.aid) if isinstance(s, Def) else \
                 Root(s.name, after, s.start, s.doc, s.label, s.latex, s.guess)
             applied.append((rw, name, before, after))
+            changed += 1
+        if present and not changed:
+            raise ValueError(f"{scene_name}: rewrite {rw.name!r} changes none of its steps {present}")
     return steps, applied

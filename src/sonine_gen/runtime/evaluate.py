@@ -58,7 +58,9 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
         p = {k: float(a[idx]) for k, a in inputs.items()}
         vals = higher_order.d0_orders(order, **p, **{k: float(state[k][idx]) for k in ("tau0", "theta", "gamma0", "chi0")})
         extra[(slice(None),) + idx] = vals[2:]
-    ratio = (out["gamma0"] - out["gamma"]) / out["tau0"]
+    # D_U*[N] = (gamma0* - gamma*)/tau0 D0*[N] at every order (higher_order's docstring); the
+    # ratio from the first order, whose gamma0* - gamma* the model forms without cancellation
+    ratio = out["DU_1"] / out["D0_1"]
     for n in range(3, order + 1):
         out[f"D0_{n}"] = extra[n - 3]
         out[f"DU_{n}"] = ratio * extra[n - 3]
