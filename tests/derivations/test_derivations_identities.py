@@ -40,6 +40,15 @@ def _step(m, name):
     return next(s for s in m.steps if s.name.name == name)
 
 
+def _rewritten(m, name):
+    """The step's expression after the model's registered rewrites (as the scene applies them)."""
+    e = _step(m, name).expr
+    for rw in m.rewrites:
+        if name in rw.steps:
+            e = rw(e)
+    return e
+
+
 def _at(m, ss, pt):
     """A rational point in (mu, x, alpha0, chi0) with the named M, M0, 1 - alpha0 consistent."""
     S, mu_ = m.S, pt[0]
@@ -118,7 +127,7 @@ def _s0_back(m, fr, e, raw):
 def test_s0_form_is_the_same_function(case, name):
     """Each collision frequency in (beta, s0) equals the engine's in (M, beta), exactly."""
     m, _, fr = staged(case)
-    e = _step(m, name).expr
+    e = _rewritten(m, name)
     assert _s0_back(m, fr, e, fr.raw[name]) == 0
     if e.has(fr.s0):
         assert _s0_back(m, fr, e.xreplace({fr.s0: fr.s0 / 2}), fr.raw[name]) != 0  # the check can fail
@@ -131,7 +140,7 @@ def test_s0_form_leaves_no_sum_with_M():
     def sums_with_M(e):
         return [z for z in sp.preorder_traversal(e) if z.is_Add and z.has(m.S["M"])]
 
-    assert sums_with_M(fr.raw["nu5"]) and not sums_with_M(_step(m, "nu5").expr)
+    assert sums_with_M(fr.raw["nu5"]) and not sums_with_M(_rewritten(m, "nu5"))
 
 
 @lru_cache(maxsize=None)
