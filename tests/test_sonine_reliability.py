@@ -21,14 +21,16 @@ import sonine_gen
 from _model import ROOT
 from reports import sonine_reliability as R
 from sonine_gen.runtime import higher_order as H
+from sonine_gen.validation import reliability as RL
+from sonine_gen.validation import truncation as T
 N_MAX = 6
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("reliability")
-    cfg = R.Config(n_max=N_MAX, box=4, dsmc_blocks=0, time_shipped=False, batch=2000, validate_n=0, out=out)
-    data, rows = R.run(cfg)
+    cfg = RL.Config(n_max=N_MAX, box=4, dsmc_blocks=0, time_shipped=False, batch=2000, validate_n=0)
+    data, rows = R.run(cfg, out)
     with open(out / "sonine_reliability.csv") as fh:
         table = list(csv.DictReader(fh))
     return data, rows, table, out
@@ -44,8 +46,8 @@ def _find(data, **p):
 def test_lean_path_equals_higher_order():
     p = dict(mu=0.5, omega=0.5, alpha=0.9, alpha0=0.7, phi=0.2, tex=1.0)
     g = sonine_gen.evaluate(**p)
-    st = R.state_of(p, {k: np.atleast_1d(v) for k, v in g.items()}, 0)
-    lean, signs = R.orders(5, st)
+    st = T.state_of(p, {k: np.atleast_1d(v) for k, v in g.items()}, 0)
+    lean, signs = T.orders(5, st)
     shipped = H.d0_orders(5, **st)
     assert np.max(np.abs(lean / shipped - 1)) < 1e-12
     assert np.all(signs > 0)
@@ -93,7 +95,7 @@ def test_flags_fire_where_constructed(run):
     f2 = next(r for r in table if r["case"] == "fig9-12" and float(r["mu"]) == 8 and float(r["alpha0"]) == 0.7
               and r["method"] == "sonine2")
     assert f2["flags"] == ""
-    assert R.flags_of(value=-1.0, det_ok=False, rel=0.02, ref_unc=0.0, not_converged=False, z=3.5) == [
+    assert T.flags_of(value=-1.0, det_ok=False, rel=0.02, ref_unc=0.0, not_converged=False, z=3.5) == [
         "det_nonpositive", "D0_nonpositive", "err_gt_1pct", "err_gt_0.1pct", "dsmc_z_gt2", "dsmc_z_gt3"]
 
 
@@ -101,10 +103,10 @@ def test_convergence_uses_the_larger_of_the_last_two_steps():
     K = 3.0
     # odd/even alternation: the last step tiny, the one before it large
     v = np.array([1.0, 1.01, 1.0101, 1.0101 * (1 + 5e-5), 1.0101 * (1 + 5e-5) * (1 + 1e-9)])
-    c = R.convergence(v, np.zeros_like(v), K)
+    c = T.convergence(v, np.zeros_like(v), K)
     assert c["not_converged"] and c["ref_unc"] == pytest.approx(K * 5e-5, rel=1e-3)
     w = np.array([1.0, 1.001, 1.001 * (1 + 1e-7), 1.001 * (1 + 1e-7) * (1 + 1e-9)])
-    assert not R.convergence(w, np.zeros_like(w), K)["not_converged"]
+    assert not T.convergence(w, np.zeros_like(w), K)["not_converged"]
 
 
 def test_dsmc_z_sign_and_chi2(run):
@@ -113,9 +115,9 @@ def test_dsmc_z_sign_and_chi2(run):
     rec = camp[0]
     row = next(r for r in table if r["method"] == "sonine2" and r["case"] == "fig9-12"
                and float(r["mu"]) == rec["mu"] and float(r["alpha0"]) == rec["alpha0"])
-    g = sonine_gen.evaluate(**{k: rec[k] for k in R.PARAMS})
+    g = sonine_gen.evaluate(**{k: rec[k] for k in RL.PARAMS})
     assert float(row["z_dsmc"]) == pytest.approx((float(g["D0_2"]) - rec["D0"]) / rec["D0_err"], rel=1e-8)
-    zs = R.summarize(data)["zs"]
+    zs = RL.summarize(data)["zs"]
     assert len(zs[1]["z"]) == 26
     assert zs[1]["chi2"] > zs[2]["chi2"]  # the first Sonine error of the light tracers is visible to DSMC
     assert zs[2]["p"] > 0.01  # the second Sonine is consistent with the campaign
