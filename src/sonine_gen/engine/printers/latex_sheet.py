@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
@@ -289,7 +290,7 @@ def parse_equation(block: str, macros: dict[str, sp.Symbol]) -> sp.Expr:
 # ---------------------------------------------------------------------------- compiling
 @dataclass
 class Build:
-    pdf: "Path"
+    pdf: Path
     runs: int
     errors: list[str]  # "! ..." lines of the log
     overfull: list[float]  # widths (pt) by which boxes stick out of the text block
@@ -305,7 +306,6 @@ def compile_pdf(src_dir, out_pdf=None, max_runs: int = 3) -> Build:
     import shutil
     import subprocess
     import tempfile
-    from pathlib import Path
 
     exe = shutil.which("pdflatex")
     if exe is None:
