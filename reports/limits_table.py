@@ -102,12 +102,13 @@ N_ROOTS = 3
 def check_criterion(label, key, sampler, n_roots: int = N_ROOTS, patches=(None,)):
     """Worst relative residual |a - b|/(|a| + |b|) of the paper's criterion ``a = b`` at
     ``n_roots`` zeros of the scene's ``key`` along mu (dilute scene).  Zeros are bracketed on
-    a grid with the generated module, skipping sign changes across the Delta_theta0 pole
-    (``resonance.sign_changes``), then polished at 40 digits with the scene's own steps."""
+    a grid with the generated module, skipping the poles of ``key`` (``resonance.sign_changes``
+    on its regularised product with the denominators), then polished at 40 digits with the
+    scene's own steps."""
     import numpy as np
 
     import sonine_gen
-    from sonine_gen.runtime.resonance import sign_changes
+    from sonine_gen.runtime.resonance import denominators, sign_changes
 
     scene = model.dilute_scene()
     forms = []
@@ -125,7 +126,8 @@ def check_criterion(label, key, sampler, n_roots: int = N_ROOTS, patches=(None,)
         out = sonine_gen.evaluate_dilute(mu=grid, **{k: float(v) for k, v in p.items()})
         pf = {k: float(v) for k, v in p.items()}
         f = lambda m: float(sonine_gen.evaluate_dilute(mu=m, **pf)[key])  # noqa: E731
-        zeros = [(lo, hi) for kind, lo, hi in sign_changes(grid, out[key], out["relax_ratio"], f) if kind == "zero"]
+        dens = denominators(out, order=int(key.rsplit("_", 1)[1]))  # Lambda_1, Lambda_g_1: first Sonine
+        zeros = [(lo, hi) for kind, lo, hi in sign_changes(grid, out[key], dens) if kind == "zero"]
         ends = lambda a, b: max(abs(f(a)), abs(f(b)))  # noqa: E731
         if not zeros:
             continue

@@ -79,12 +79,21 @@ def test_pole_reaches_D_when_collisions_are_inelastic():
 def test_sign_change_classifier_separates_zero_from_pole():
     mu = np.linspace(3.0, 6.0, 61)
     out = sonine_gen.evaluate(mu=mu, **FIG13)
-    kinds = resonance.sign_changes(mu, out["Lambda_1"], out["relax_ratio"])
-    assert [k for k, *_ in kinds].count("pole") == 1, kinds
-    i = [k for k, *_ in kinds].index("pole")
+    kinds = resonance.sign_changes(mu, out["Lambda_1"], resonance.denominators(out, 1))
+    assert [k for k, *_ in kinds].count("resonance") == 1, kinds
+    i = [k for k, *_ in kinds].index("resonance")
     (zk, zl, zr), (_, pl, pr) = kinds[i - 1], kinds[i]
     assert zk == "zero" and pl - zr < 0.3  # the genuine zero just before the pole (issue 8)
     assert pl < resonance.find_pole(_ratio_along_mu, 4.0, 5.0) < pr
+
+
+def test_sign_change_classifier_keeps_a_zero_in_the_cell_of_its_pole():
+    """(x - 1)/(x - 1.05) on a grid too coarse to separate them: Lambda itself does not change
+    sign across the cell, its regularised product does."""
+    x = np.linspace(0.0, 2.0, 4)  # the cell [2/3, 4/3] holds the zero at 1 and the pole at 1.05
+    den = x - 1.05
+    kinds = resonance.sign_changes(x, (x - 1) / den, {"resonance": den})
+    assert kinds == [("zero", x[1], x[2]), ("resonance", x[1], x[2])]
 
 
 def test_mechanically_equivalent_particles_have_no_resonance_terms():

@@ -110,20 +110,42 @@ def find_pole(f, lo: float, hi: float, tol: float = 1e-13) -> float:
     return bisect(lambda x: f(x) - 1, lo, hi, tol)
 
 
-def sign_changes(x, lam, ratio, f=None) -> list[tuple[str, float, float]]:
-    """Sign changes of ``lam`` (Lambda, or any pole-carrying output) along a grid ``x``,
-    each classified: ``"pole"`` where relax_ratio - 1 changes sign in the same interval (a
-    breakdown of the normal solution, not a marginal curve), ``"zero"`` otherwise.  With
-    ``f`` (the same quantity as a function of x), any other pole is caught too -- the D^T*
-    determinant nu1* + gamma0* - 2 gamma*/theta - zeta*/2 = 0 -- because at a zero |f| at the
-    bracket's midpoint lies below its ends and at a pole above.  Returns (kind, x_left,
-    x_right) for each bracketing interval."""
-    x, lam, ratio = (np.asarray(a, dtype=float) for a in (x, lam, ratio))
-    out = []
-    for i in range(len(x) - 1):
-        if np.sign(lam[i]) != np.sign(lam[i + 1]):
-            pole = np.sign(ratio[i] - 1) != np.sign(ratio[i + 1] - 1)
-            if not pole and f is not None:
-                pole = abs(f(0.5 * (x[i] + x[i + 1]))) > max(abs(lam[i]), abs(lam[i + 1]))
-            out.append(("pole" if pole else "zero", float(x[i]), float(x[i + 1])))
-    return out
+def denominators(out: dict, order: int = 1) -> dict:
+    """The quantities whose zeros are the poles of the pole-carrying outputs of Sonine order
+    ``order`` (D^T*, D*, Lambda): ``"determinant"``, the D^T* determinant ``detT_k``, and, where
+    the scene has it, ``"resonance"``, relax_ratio - 1 (the Delta_theta0 pole)."""
+    dens = {"determinant": out[f"detT_{order}"]}
+    if "relax_ratio" in out:
+        dens["resonance"] = out["relax_ratio"] - 1
+    return dens
+
+
+def regularised(lam, dens: dict):
+    """``lam`` times the denominators ``dens`` that vanish at its poles: continuous, with the
+    zeros of ``lam`` and no others, so a zero that hugs a pole is not lost in the pole's cell."""
+    return lam * np.prod(list(dens.values()), axis=0)
+
+
+def _cells(f):
+    """Index arrays of the grid cells (k, k + 1) along the last axis where ``f`` changes sign."""
+    s = np.sign(f)
+    return np.nonzero(s[..., :-1] * s[..., 1:] < 0)
+
+
+def classify(lam, dens: dict) -> dict:
+    """The sign changes of ``lam`` (Lambda, or any pole-carrying output) on a grid, classified
+    along its last axis: ``"zero"``, the cells where :func:`regularised` changes sign (zeros of
+    ``lam``), and for each cause of ``dens`` the cells where that denominator changes sign
+    (poles: breakdowns of the normal solution, not marginal curves).  Returns {kind: index
+    arrays of the left ends of the cells, as ``np.nonzero``}."""
+    return {"zero": _cells(regularised(lam, dens))} | {cause: _cells(den) for cause, den in dens.items()}
+
+
+def sign_changes(x, lam, dens: dict) -> list[tuple[str, float, float]]:
+    """:func:`classify` along a 1-d grid ``x``: (kind, x_left, x_right) for each bracketing
+    interval, in the order of x, with kind ``"zero"`` or the cause of a pole (``"resonance"``,
+    ``"determinant"``); ``dens``: :func:`denominators` of the outputs on the grid."""
+    x = np.asarray(x, dtype=float)
+    cells = classify(np.asarray(lam, dtype=float), {c: np.asarray(d, dtype=float) for c, d in dens.items()})
+    out = [(kind, float(x[j]), float(x[j + 1])) for kind, (idx,) in cells.items() for j in idx]
+    return sorted(out, key=lambda t: t[1])

@@ -18,7 +18,9 @@ next to the resonance) is not lost in the same grid cell as the pole.  Every sig
 it along m0/m, for each sigma0/sigma, is bracketed and bisected (all brackets at once,
 vectorised, in ln m0/m, to rounding level), and each located point is confirmed as a zero
 of 8.4 (relative residual <= 1e-10).  The poles are located the same way as the sign
-changes of the denominators and reported separately: they are not marginal curves.
+changes of the denominators and reported separately: they are not marginal curves.  The
+classification is ``sonine_gen.runtime.resonance.classify`` (also behind
+``resonance.sign_changes``).
 """
 
 from __future__ import annotations
@@ -26,6 +28,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from sonine_gen.runtime.resonance import classify, denominators, determinant_masks, regularised, validity
 
 #: a converged bracket is a zero of Lambda when the terms of 8.4 cancel to this (relative)
 ZERO_TOL = 1e-10
@@ -159,20 +163,21 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     def lam_at(om, m):
         out = evaluate(m, om, alpha, alpha0, phi, tex, reference=reference, order=order)
         lam, res = combine(out, g, order)
-        dens = _denominators(out, order)
-        # Lambda times the denominators that vanish at its poles: continuous, same zeros
-        return out, lam * np.prod(list(dens.values()), axis=0), lam, res, dens
+        dens = denominators(out, order)
+        return out, regularised(lam, dens), lam, res, dens
 
-    out, F, _, _, dens = lam_at(O, Mu)
+    out, F, lam_grid, _, dens = lam_at(O, Mu)
+    cells = classify(lam_grid, dens)  # the zeros and poles of Lambda (resonance.classify)
     with np.errstate(divide="ignore", invalid="ignore"):
-        x, om = _bisect_sign_changes(lambda o, m: lam_at(o, m)[1], O, Mu, F, iterations)
+        x, om = _bisect_sign_changes(lambda o, m: lam_at(o, m)[1], O, Mu, F, cells["zero"], iterations)
         zout, _, lam, res, _ = lam_at(om, x)
         # a zero: the terms of 8.4 cancel; where both vanish (the mechanically equivalent
         # point, Lambda = 0 identically) their residual is rounding noise over rounding noise
         is_zero = (np.isfinite(res) & (res <= ZERO_TOL)) | _negligible(zout, g, order)
         poles = []
         for cause, den in dens.items():
-            px, po = _bisect_sign_changes(lambda o, m, c=cause: lam_at(o, m)[4][c], O, Mu, den, iterations)
+            px, po = _bisect_sign_changes(lambda o, m, c=cause: lam_at(o, m)[4][c], O, Mu, den, cells[cause],
+                                          iterations)
             poles += [(float(o_), float(m_), cause) for o_, m_ in zip(po, px)]
     ok = _valid(zout, g)[is_zero]
     zeros = _branches(om[is_zero], x[is_zero], np.c_[res[is_zero], ok])
@@ -185,8 +190,6 @@ def _valid(out: dict, g) -> np.ndarray:
     the dry mixture its D^T* conditions with nu1* - zeta* in place of detT_1.  For
     |g*| -> oo Lambda involves D^T* only through Phi D^T* in D* (b21), so the D^T*
     conditions matter only where Phi != 0 (not for elastic collisions)."""
-    from sonine_gen.runtime.resonance import determinant_masks, validity
-
     near_det, fast_t = determinant_masks(out)
     bad_det = near_det | fast_t
     if np.isinf(g):
@@ -197,20 +200,11 @@ def _valid(out: dict, g) -> np.ndarray:
     return ~bad_det
 
 
-def _denominators(out: dict, order: int) -> dict:
-    """The quantities whose zeros are the poles of Lambda_k: relax_ratio - 1 (the
-    Delta_theta0 resonance; suspension only) and the D^T* determinant of order k."""
-    dens = {"determinant": out[f"detT_{order}"]}
-    if "relax_ratio" in out:
-        dens["resonance"] = out["relax_ratio"] - 1
-    return dens
-
-
-def _bisect_sign_changes(fun, O, Mu, f, iterations):
-    """Every sign change of ``f`` (on the grid O x Mu) along Mu, bisected in ln Mu all at
-    once; ``fun(omega, mu)`` evaluates f.  Returns (mu, omega) of the located points."""
-    s = np.sign(f)
-    i, j = np.nonzero(s[:, :-1] * s[:, 1:] < 0)
+def _bisect_sign_changes(fun, O, Mu, f, cells, iterations):
+    """The sign changes of ``f`` (on the grid O x Mu) in the ``cells`` of
+    :func:`resonance.classify`, bisected in ln Mu all at once; ``fun(omega, mu)`` evaluates f.
+    Returns (mu, omega) of the located points."""
+    i, j = cells
     om = O[i, j]
     a, b, fa = np.log(Mu[i, j]), np.log(Mu[i, j + 1]), f[i, j]
     for _ in range(iterations):  # the sign change stays inside [a, b]
