@@ -8,14 +8,15 @@ text says about them and what these show.
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
 import sonine_gen
-from reports import speed_accuracy  # the speed-accuracy chart of docs/performance.md
+from reports import markdown, speed_accuracy  # speed_accuracy: the chart of docs/performance.md
+from reports.markdown import table
+from sonine_gen.runtime import stability as stab
 from sonine_gen.runtime.figures import draw_marginal, pyplot, save
 from sonine_gen.runtime.segregate import marginal_curve
 
@@ -38,11 +39,7 @@ MU_RANGE = (0.05, 50.0)
 
 
 def write_csv(name, header, rows):
-    with open(OUT / f"{name}.csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([f"{x:.17g}" if isinstance(x, float) else x for x in r])
+    markdown.write_csv(OUT / f"{name}.csv", header, rows, fmt=lambda x: f"{x:.17g}" if isinstance(x, float) else x)
 
 
 # ------------------------------------------------------------------------- Figs. 1-4
@@ -163,33 +160,28 @@ def figs_13_17(plt):
 
 # -------------------------------------------------------------------- stability map
 def stability(plt, n=400_000, seed=20261213):
-    """Scan of the parameter box of Sec. VII: sign of the tracer-mode decay rate (6.7) in
-    both approximations, and where the Sonine systems themselves fail."""
-    from sonine_gen.runtime.sweep import sample_box
-
-    p = sample_box(n, seed)
-    out = sonine_gen.evaluate(**p)
-    r0 = out["D0_2"] / out["D0_1"] - 1
-    lmu = np.log10(p["mu"])
-    bins = [np.linspace(-2, 2, 41), np.linspace(0.2, 5, 25)]
-
-    def cell(stat, weights=None):
-        cnt, _, _ = np.histogram2d(lmu, p["omega"], bins=bins)
-        if stat == "max":
-            out_ = np.full(cnt.shape, np.nan)
-            ix = np.clip(np.digitize(lmu, bins[0]) - 1, 0, len(bins[0]) - 2)
-            iy = np.clip(np.digitize(p["omega"], bins[1]) - 1, 0, len(bins[1]) - 2)
-            np.fmax.at(out_, (ix, iy), weights)
-            return out_
-        s, _, _ = np.histogram2d(lmu, p["omega"], bins=bins, weights=weights.astype(float))
-        return np.where(cnt > 0, s / np.maximum(cnt, 1), np.nan)
-
+    """Scan of the parameter box of Sec. VII (``sonine_gen.runtime.stability``): sign of the
+    tracer-mode decay rate (6.7) in both approximations, and where the Sonine systems
+    themselves fail."""
+    p, out = stab.scan(n, seed)
     panels = [
-        (cell("max", np.abs(r0)), r"max $|D_0^*[2]/D_0^*[1]-1|$", "viridis"),
-        (cell("mean", out["detT_1"] <= 0), r"fraction with $\nu_1^*+\gamma_0^*-2\gamma^*/\theta-\zeta^*/2\leq 0$", "magma"),
-        (cell("mean", out["detT_2"] <= 0), r"fraction with det of the $D^T$ 2x2 system $\leq 0$", "magma"),
-        (cell("mean", out["relax_ratio"] < 1), r"fraction with relax_ratio $<1$ ($\tau_0$ slower than $\theta$)", "magma"),
+        (stab.binned(p, "max", np.abs(out["D0_2"] / out["D0_1"] - 1)), r"max $|D_0^*[2]/D_0^*[1]-1|$", "viridis"),
+        (stab.binned(p, "mean", out["detT_1"] <= 0),
+         r"fraction with $\nu_1^*+\gamma_0^*-2\gamma^*/\theta-\zeta^*/2\leq 0$", "magma"),
+        (stab.binned(p, "mean", out["detT_2"] <= 0), r"fraction with det of the $D^T$ 2x2 system $\leq 0$", "magma"),
+        (stab.binned(p, "mean", out["relax_ratio"] < 1),
+         r"fraction with relax_ratio $<1$ ($\tau_0$ slower than $\theta$)", "magma"),
     ]
+    stability_map(plt, panels, n)
+    worst = stab.worst_points(p, out)
+    write_csv("stability_worst", ["criterion", *stab.KEYS, *stab.WORST_OUTPUTS], worst)
+    summary = stab.summary(out, n)
+    (ROOT / "docs" / "stability.md").write_text("\n".join(stability_md(summary, worst, seed)) + "\n")
+    return summary
+
+
+def stability_map(plt, panels, n):
+    bins = stab.BINS
     fig, axes = plt.subplots(2, 2, figsize=(11, 8), sharex=True, sharey=True)
     for ax, (z, title, cmap) in zip(axes.flat, panels):
         im = ax.pcolormesh(bins[0], bins[1], z.T, cmap=cmap, shading="flat")
@@ -205,43 +197,18 @@ def stability(plt, n=400_000, seed=20261213):
     save(fig, OUT / "stability_map")
     plt.close(fig)
 
-    keys = ["mu", "omega", "alpha", "alpha0", "phi", "tex"]
-    worst = []
-    for crit, score in (("max |D0_2/D0_1 - 1|", -np.abs(r0)), ("min D0_2", out["D0_2"]),
-                        ("min det0_2/(L11 L22)", out["det0_2"] / np.abs(out["nu1"] + out["gamma0"])
-                         / np.abs(out["nu4"] + 3 * out["gamma0"])),
-                        ("min detT_1", out["detT_1"]), ("max |DT_2/DT_1 - 1|", -np.abs(out["DT_2"] / out["DT_1"] - 1))):
-        for i in np.argsort(score)[:5]:
-            worst.append([crit] + [float(p[k][i]) for k in keys] + [float(out[k][i]) for k in
-                                                                      ("D0_1", "D0_2", "det0_2", "detT_1", "detT_2",
-                                                                       "DT_1", "DT_2", "relax_ratio")])
-    header = ["criterion"] + keys + ["D0_1", "D0_2", "det0_2", "detT_1", "detT_2", "DT_1", "DT_2", "relax_ratio"]
-    write_csv("stability_worst", header, worst)
-    summary = {
-        "points": n,
-        "D0_1 <= 0": int((out["D0_1"] <= 0).sum()),
-        "D0_2 <= 0": int((out["D0_2"] <= 0).sum()),
-        "det0_2 <= 0": int((out["det0_2"] <= 0).sum()),
-        "max |D0_2/D0_1 - 1|": float(np.abs(r0).max()),
-        "fraction |D0_2/D0_1 - 1| > 0.05": float((np.abs(r0) > 0.05).mean()),
-        "fraction detT_1 <= 0": float((out["detT_1"] <= 0).mean()),
-        "fraction detT_2 <= 0": float((out["detT_2"] <= 0).mean()),
-        "fraction relax_ratio < 1": float((out["relax_ratio"] < 1).mean()),
-        "fraction |relax_ratio - 1| < 0.1": float((np.abs(out["relax_ratio"] - 1) < 0.1).mean()),
-    }
+
+def stability_md(summary, worst, seed) -> list[str]:
     lines = ["# Stability scan (generated by `make figures`, reports/paper_figures.py)", "",
              "Tracer mode (6.7-6.8): rho0_k decays as exp(-s k^2 t') with s = D0*/(2 sqrt(2) mu) "
              "(output `decay_1`, `decay_2`); the homogeneous steady state is linearly stable wherever "
              "D0* > 0.  Sampled box: the parameter box of the applications issue "
-             f"(seed {seed}); figure: `docs/figures/stability_map.png`.", "",
-             "| quantity | value |", "|---|---|"]
-    lines += [f"| {k} | {v:.4g} |" if isinstance(v, float) else f"| {k} | {v} |" for k, v in summary.items()]
+             f"(seed {seed}); figure: `docs/figures/stability_map.png`.", ""]
+    lines += table(["quantity", "value"], [[k, f"{v:.4g}" if isinstance(v, float) else str(v)] for k, v in summary.items()])
     lines += ["", "Worst points per criterion (5 each): `docs/figures/stability_worst.csv`.", ""]
-    lines += ["| criterion | mu | omega | alpha | alpha0 | phi | tex | D0_1 | D0_2 | det0_2 | detT_1 | detT_2 |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    lines += ["| " + " | ".join([w[0]] + [f"{x:.4g}" for x in w[1:12]]) + " |" for w in worst]
-    (ROOT / "docs" / "stability.md").write_text("\n".join(lines) + "\n")
-    return summary
+    lines += table(["criterion", *stab.KEYS, "D0_1", "D0_2", "det0_2", "detT_1", "detT_2"],
+                   [[w[0]] + [f"{x:.4g}" for x in w[1:12]] for w in worst])
+    return lines
 
 
 def main() -> int:
