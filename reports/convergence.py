@@ -9,44 +9,39 @@ docs/figures/convergence_D0.png (chart).
 
 from __future__ import annotations
 
-import csv
-import math
 import sys
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-ROOT = Path(__file__).resolve().parents[1]
-
-import sonine_gen  # noqa: E402
+import sonine_gen
+from reports.markdown import table, write_csv
 from sonine_gen.runtime import higher_order
-from sonine_gen.validation.reference import chi0 as chi0_of  # noqa: E402
+from sonine_gen.validation.truncation import LORENTZ, LORENTZ_EXACT, state_of
 
+ROOT = Path(__file__).resolve().parents[1]
 N_MAX = 8
 SYSTEMS = [(8.0, 2.0), (0.5, 0.5 ** (1 / 3)), (10.0, 5.0), (0.5, 0.5)]
 ALPHA0 = [0.5, 0.7, 0.9, 1.0]
 BASE = dict(alpha=0.9, phi=0.2, tex=1.0)
 
 
-def main() -> int:
+def compute() -> list[tuple]:
+    """(case, mu, omega, alpha0, D0*[1..N_MAX]) at the points of Figs. 9-12, then the Lorentz gas."""
     rows = []
     jobs = [(mu, om, a0) for mu, om in SYSTEMS for a0 in ALPHA0]
     for mu, om, a0 in tqdm(jobs, desc="D0*[N]", unit="point"):
-        g = sonine_gen.evaluate(mu=mu, omega=om, alpha0=a0, **BASE)
-        v = higher_order.d0_orders(N_MAX, mu=mu, omega=om, alpha0=a0, tau0=float(g["tau0"]), theta=float(g["theta"]),
-                                   gamma0=float(g["gamma0"]), chi0=float(chi0_of(BASE["phi"], om)))
+        p = dict(mu=mu, omega=om, alpha0=a0, **BASE)
+        g = sonine_gen.evaluate(**p)
+        v = higher_order.d0_orders(N_MAX, **state_of(p, {k: np.atleast_1d(x) for k, x in g.items()}, 0))
         rows.append(("fig9-12", mu, om, a0, *v))
-    lor = higher_order.d0_orders(N_MAX, mu=1e-6, omega=1.0, alpha0=1.0, tau0=1.0, theta=1.0, gamma0=0.0, chi0=1.0)
-    rows.append(("lorentz", 1e-6, 1.0, 1.0, *lor))
+    lor = higher_order.d0_orders(N_MAX, **LORENTZ)
+    rows.append(("lorentz", LORENTZ["mu"], LORENTZ["omega"], LORENTZ["alpha0"], *lor))
+    return rows
 
-    out = ROOT / "docs"
-    with open(out / "convergence.csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["case", "mu", "omega", "alpha0"] + [f"D0_{n}" for n in range(1, N_MAX + 1)])
-        for r in rows:
-            w.writerow([r[0]] + [f"{x:.12g}" for x in r[1:]])
 
+def md_lines(rows) -> list[str]:
     lines = [
         "# Convergence of D0* with the Sonine order N",
         "",
@@ -56,36 +51,33 @@ def main() -> int:
         "Matrix elements by exact product quadrature (sonine_gen.runtime.higher_order; error bar from",
         "rule refinement ≤ 1e-10), systems solved in float64.",
         "",
-        "| μ | ω | α0 | D0*[1] | " + " | ".join(f"N={n}" for n in range(1, N_MAX)) + f" | D0*[{N_MAX}] |",
-        "|" + "---|" * (N_MAX + 4),
     ]
+    body = []
     for r in rows[:-1]:
         v = np.array(r[4:])
-        rel = v[:-1] / v[-1] - 1
-        lines.append(f"| {r[1]:g} | {r[2]:.4g} | {r[3]:g} | {v[0]:.6f} | " + " | ".join(f"{x:+.1e}" for x in rel)
-                     + f" | {v[-1]:.8f} |")
+        body.append([f"{r[1]:g}", f"{r[2]:.4g}", f"{r[3]:g}", f"{v[0]:.6f}"] + [f"{x:+.1e}" for x in v[:-1] / v[-1] - 1]
+                    + [f"{v[-1]:.8f}"])
+    lines += table(["μ", "ω", "α0", "D0*[1]"] + [f"N={n}" for n in range(1, N_MAX)] + [f"D0*[{N_MAX}]"], body)
     ratio = np.array(rows[-1][4:]) / rows[-1][4]
-    exact = 32 / (9 * math.pi)
     lines += [
         "",
         "Elastic Lorentz gas without bath (μ = 1e-6, α0 = 1, γ0* = 0): D0*[N]/D0*[1] against the",
-        f"exact 32/(9π) = {exact:.6f}:",
-        "",
-        "| N | " + " | ".join(str(n) for n in range(1, N_MAX + 1)) + " |",
-        "|" + "---|" * (N_MAX + 1),
-        "| D0[N]/D0[1] | " + " | ".join(f"{x:.5f}" for x in ratio) + " |",
-        "| distance to 32/(9π) | " + " | ".join(f"{exact - x:.4f}" for x in ratio) + " |",
-        "",
-        "![convergence](figures/convergence_D0.png)",
+        f"exact 32/(9π) = {LORENTZ_EXACT:.6f}:",
         "",
     ]
-    (out / "convergence.md").write_text("\n".join(lines))
+    lines += table(["N"] + [str(n) for n in range(1, N_MAX + 1)],
+                   [["D0[N]/D0[1]"] + [f"{x:.5f}" for x in ratio],
+                    ["distance to 32/(9π)"] + [f"{LORENTZ_EXACT - x:.4f}" for x in ratio]])
+    return lines + ["", "![convergence](figures/convergence_D0.png)", ""]
 
+
+def chart(rows, path: Path):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    ratio = np.array(rows[-1][4:]) / rows[-1][4]
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     Ns = np.arange(1, N_MAX + 1)
     for r in rows[:-1]:
@@ -98,14 +90,23 @@ def main() -> int:
     axes[0].set_title("d=3, α=0.9, φ=0.2, T_ex*=1 (Figs. 9–12)")
     axes[0].legend(fontsize=5, ncol=2)
     axes[1].plot(Ns, ratio, "o-", label="D0[N]/D0[1], Lorentz gas")
-    axes[1].axhline(exact, color="k", ls="--", label="32/(9π)")
+    axes[1].axhline(LORENTZ_EXACT, color="k", ls="--", label="32/(9π)")
     axes[1].set_xlabel("Sonine order N")
     axes[1].set_ylabel("D0*[N]/D0*[1]")
     axes[1].set_title("elastic Lorentz gas (μ→0), no bath")
     axes[1].legend()
     fig.tight_layout()
-    (out / "figures").mkdir(exist_ok=True)
-    fig.savefig(out / "figures" / "convergence_D0.png", dpi=130, metadata={"Software": None})
+    path.parent.mkdir(exist_ok=True)
+    fig.savefig(path, dpi=130, metadata={"Software": None})
+
+
+def main() -> int:
+    rows = compute()
+    out = ROOT / "docs"
+    write_csv(out / "convergence.csv", ["case", "mu", "omega", "alpha0"] + [f"D0_{n}" for n in range(1, N_MAX + 1)],
+              ([r[0]] + [f"{x:.12g}" for x in r[1:]] for r in rows))
+    (out / "convergence.md").write_text("\n".join(md_lines(rows)))
+    chart(rows, out / "figures" / "convergence_D0.png")
     print(f"wrote {out / 'convergence.md'}")
     return 0
 
