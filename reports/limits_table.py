@@ -1,7 +1,7 @@
 """`make limits`: the paper's limiting closed forms, read from its LaTeX, against the model.
 
 Each labelled equation is extracted and parsed by ``sonine_gen.validation.paper`` (no hand
-transcription) and checked two ways:
+transcription) and checked by ``sonine_gen.validation.closed_forms`` two ways:
 
 * **numeric**: evaluated at the dilute scene's own intermediate values (gamma*, gamma0*,
   nu1*, theta, tau0, Delta_theta0, ...) at 20 random rational parameter points, 40 digits;
@@ -19,29 +19,17 @@ source, agrees), FAIL (neither: exit status 1).
 
 from __future__ import annotations
 
-import random
 import sys
-import zlib
 
 import mpmath as mp
-import sympy as sp
 
+import sonine_gen
 from derivations import model
-from sonine_gen.validation import paper
-from sonine_gen.validation.scene_mp import evaluate_scene
+from sonine_gen.validation import closed_forms as CF
 
-N_POINTS = 20
-TOL = mp.mpf("1e-25")
-
-
-def _mpf(q) -> mp.mpf:
-    """A rational parameter value as an mpmath number at the working precision."""
-    q = sp.Rational(q)
-    return mp.mpf(q.p) / q.q
-
-
-def _q(rng, lo, hi, den=1000):
-    return sp.Rational(rng.randint(int(lo * den), int(hi * den)), den)
+N_POINTS = CF.N_POINTS
+TOL = CF.TOL
+_q = CF.rational  # a random rational parameter in [lo, hi]
 
 
 def general_dilute(rng):
@@ -99,203 +87,22 @@ CRITERIA = [
 N_ROOTS = 3
 
 
-def check_criterion(label, key, sampler, n_roots: int = N_ROOTS, patches=(None,)):
-    """Worst relative residual |a - b|/(|a| + |b|) of the paper's criterion ``a = b`` at
-    ``n_roots`` zeros of the scene's ``key`` along mu (dilute scene).  Zeros are bracketed on
-    a grid with the generated module, skipping the poles of ``key`` (``resonance.sign_changes``
-    on its regularised product with the denominators), then polished at 40 digits with the
-    scene's own steps."""
-    import numpy as np
-
-    import sonine_gen
-    from sonine_gen.runtime.resonance import denominators, sign_changes
-
-    scene = model.dilute_scene()
-    forms = []
-    for patch in patches:  # the printed form, then the corrected one
-        lhs, rhs = paper.parse(label, patch=patch)
-        syms = sorted((lhs - rhs).free_symbols, key=str)
-        forms.append((syms, sp.lambdify(syms, lhs, modules="mpmath"), sp.lambdify(syms, rhs, modules="mpmath")))
-    worst = [mp.mpf(0)] * len(forms)
-    rng = random.Random(zlib.crc32(label.encode()))
-    found, tries = 0, 0
-    grid = np.geomspace(0.05, 20, 200)
-    while found < n_roots and tries < 200:
-        tries += 1
-        p = {k: v for k, v in sampler(rng).items() if k != "mu"}
-        out = sonine_gen.evaluate_dilute(mu=grid, **{k: float(v) for k, v in p.items()})
-        pf = {k: float(v) for k, v in p.items()}
-        f = lambda m: float(sonine_gen.evaluate_dilute(mu=m, **pf)[key])  # noqa: E731
-        dens = denominators(out, order=int(key.rsplit("_", 1)[1]))  # Lambda_1, Lambda_g_1: first Sonine
-        zeros = [(lo, hi) for kind, lo, hi in sign_changes(grid, out[key], dens) if kind == "zero"]
-        ends = lambda a, b: max(abs(f(a)), abs(f(b)))  # noqa: E731
-        if not zeros:
-            continue
-        lo, hi = zeros[0]
-        base = {k: _mpf(v) for k, v in p.items()}
-
-        def env(m):
-            e = evaluate_scene(scene, base | {"mu": m}, intermediates=True)
-            return {(k.name if isinstance(k, sp.Symbol) else k): v for k, v in e.items()}
-
-        with mp.workdps(40):
-            root = mp.findroot(lambda m: env(m)[key], (mp.mpf(lo), mp.mpf(hi)), solver="illinois", verify=False)
-            v = env(root) | {"mu": root}
-            if not abs(v[key]) < mp.mpf("1e-25") * (1 + ends(lo, hi)):
-                continue  # polished onto a pole, not a zero
-            for i, (syms, fa, fb) in enumerate(forms):
-                args = [v[paper.NAMES.get(s.name, s.name)] for s in syms]
-                a, b = fa(*args), fb(*args)
-                worst[i] = max(worst[i], abs(a - b) / (abs(a) + abs(b)))
-        found += 1
-    return worst, found
-
-
-def criterion_status(label, key, sampler, erratum, n_roots: int = N_ROOTS):
-    errs, found = check_criterion(label, key, sampler, n_roots, patches=(None, erratum[1]) if erratum else (None,))
-    if found < n_roots:
-        return "FAIL", errs, found
-    if errs[0] <= TOL:
-        return "PASS", errs, found
-    if erratum and errs[1] <= TOL:
-        return f"ERRATUM {erratum[0]}", errs, found
-    return "FAIL", errs, found
-
-
-# ------------------------------------------------------------------ symbolic comparison
-def paper_values(scene) -> dict[str, sp.Expr]:
-    """The paper's symbols (names of ``paper.NAMES``) as expressions of the scene's inputs
-    and roots; quantities the limit fixed (mu = 1, tau0 = 1, ...) from the scene's inputs."""
-    names = {}
-    for k, meaning in paper.NAMES.items():
-        if meaning in scene.outputs:
-            names[k] = scene.inline(scene.outputs[meaning])
-            continue
-        try:
-            names[k] = scene.inline(scene.step(meaning).name)
-            continue
-        except KeyError:
-            pass
-        for p in scene.inputs:
-            if p.symbol.name == meaning:
-                names[k] = p.symbol
-    return names
-
-
-def symbolic_difference(scene, expr: sp.Expr, key: str | None, fixed: dict | None = None) -> sp.Expr:
-    """``expr`` (paper symbols) minus the scene's output ``key`` (or minus 0), reduced modulo
-    the steady-state equations the paper uses to eliminate theta, then simplified."""
-    vals = paper_values(scene) | (fixed or {})
-    missing = [s.name for s in expr.free_symbols if s.name not in vals]
-    if missing:
-        raise ValueError(f"{scene.name}: no value for paper symbols {missing}")
-    e = expr.xreplace({s: vals[s.name] for s in expr.free_symbols})
-    ref = scene.inline(scene.outputs[key]) if key else 0
-    diff = sp.cancel(sp.together(e - ref))
-    for r in scene.roots():
-        num = sp.expand(sp.numer(diff))
-        eq = sp.expand(sp.numer(sp.together(scene.inline(r.residual))))
-        if num.has(r.name) and num.is_polynomial(r.name) and eq.is_polynomial(r.name):
-            diff = sp.rem(num, eq, r.name)
-    return sp.simplify(diff)
-
-
-def _fixed_by_limit(scene):
-    """Paper symbols a limit scene has fixed to numbers or to other inputs."""
-    names = {p.symbol.name for p in scene.inputs}
-    out = {}
-    if "mu" not in names:  # mechanically equivalent
-        a = next(p.symbol for p in scene.inputs if p.symbol.name == "alpha")
-        out = {"mu": 1, "omega": 1, "alpha_o": a, "tau_o": 1, "M": sp.Rational(1, 2), "M_o": sp.Rational(1, 2)}
-    return out
-
-
-def prove(label, key, sampler_name, patch=None) -> bool:
-    scene = getattr(model, SYMBOLIC_SCENE[sampler_name])()
-    rhs = paper.parse(label, patch=patch)[1]
-    return symbolic_difference(scene, rhs, key, _fixed_by_limit(scene)) == 0
-
-
-def statement_claims(start, end):
-    """The claims of a prose passage: chained equalities whose members mention a transport
-    coefficient or tau0 (the others -- m0 = m, ... -- are the passage's hypotheses)."""
-    out = []
-    for tex in paper.inline_statements(start, end):
-        parts = paper.parse_text(tex)
-        if any(s.name.startswith(("D_", "tau_o")) for p in parts for s in p.free_symbols):
-            out.append((tex, parts))
-    return out
-
-
-def check_statement(start, end, scene_name, n_points: int = N_POINTS, claims=None):
-    """[(LaTeX, worst error)] for the claims of one prose passage, each link of a chained
-    equality evaluated at the finite-density limit scene's own values, 40 digits, at
-    ``n_points`` random rational points (symbolic simplification of the fully inlined
-    finite-density expressions takes longer than ten minutes).  Errors are relative to D0*[1]
-    (the claims include exact zeros)."""
-    scene = getattr(model, scene_name)()
-    rng = random.Random(zlib.crc32(scene_name.encode()))
-    fixed = _fixed_by_limit(scene)
-    claims = claims or statement_claims(start, end)
-    worst = [mp.mpf(0)] * len(claims)
-    with mp.workdps(40):
-        for _ in range(n_points):
-            p = {"alpha": _q(rng, 0.3, 1), "phi": _q(rng, 0.01, 0.5), "tex": _q(rng, 0.01, 10)}
-            env = evaluate_scene(scene, {k: _mpf(v) for k, v in p.items()}, intermediates=True)
-            env = {(k.name if isinstance(k, sp.Symbol) else k): v for k, v in env.items()}
-            vals = {}
-            for k, m in paper.NAMES.items():
-                if m in env:
-                    vals[k] = env[m]
-            vals |= {k: _mpf(v) if sp.sympify(v).is_number else env[str(v)]
-                     for k, v in fixed.items()}
-            for i, (tex, parts) in enumerate(claims):
-                for a, b in zip(parts, parts[1:]):
-                    d = a - b
-                    syms = sorted(d.free_symbols, key=str)
-                    val = sp.lambdify(syms, d, modules="mpmath")(*(vals[s.name] for s in syms))
-                    worst[i] = max(worst[i], abs(val) / abs(env["D0_1"]))
-    return [(tex, w) for (tex, _), w in zip(claims, worst)]
-
-
-def _values(scene, sampler, seed):
-    rng = random.Random(seed)
-    out = []
-    for _ in range(N_POINTS):
-        p = sampler(rng)
-        env = evaluate_scene(scene, {k: _mpf(v) for k, v in p.items()},
-                             intermediates=True)
-        out.append({(k.name if isinstance(k, sp.Symbol) else k): v for k, v in env.items()})
-    return out
-
-
-def _worst(rhs, key, points):
-    syms = sorted(rhs.free_symbols, key=str)
-    unknown = [s.name for s in syms if s.name not in paper.NAMES]
-    if unknown:
-        raise ValueError(f"unmapped symbols {unknown}")
-    f = sp.lambdify(syms, rhs, modules="mpmath")
-    worst = mp.mpf(0)
-    for v in points:
-        got = f(*(v[paper.NAMES[s.name]] for s in syms))
-        worst = max(worst, abs(got - v[key]) / max(abs(v[key]), mp.mpf("1e-300")))
-    return worst
 
 
 def check(label, key, sampler, erratum, scene, cache):
-    with mp.workdps(40):
-        if sampler not in cache:
-            cache[sampler] = _values(scene, sampler, seed=zlib.crc32(sampler.__name__.encode()))
-        pts = cache[sampler]
-        printed = _worst(paper.parse(label)[1], key, pts)
-        if printed <= TOL:
-            return ("PASS" if prove(label, key, sampler.__name__) else "FAIL"), printed, None
-        if erratum:  # the printed form is numerically wrong: no symbolic proof needed for that
-            corrected = _worst(paper.parse(label, patch=erratum[1])[1], key, pts)
-            if corrected <= TOL and prove(label, key, sampler.__name__, patch=erratum[1]):
-                return f"ERRATUM {erratum[0]}", printed, corrected
-            return "FAIL", printed, corrected
-        return "FAIL", printed, None
+    """(status, printed-form error, corrected-form error) of one closed form of CASES."""
+    proof_scene = getattr(model, SYMBOLIC_SCENE[sampler.__name__])
+    return CF.check_closed_form(label, key, sampler, erratum, scene, proof_scene, cache)
+
+
+def criterion_status(label, key, sampler, erratum, n_roots: int = N_ROOTS):
+    """(status, worst residuals, zeros found) of one criterion of CRITERIA, on the dilute scene."""
+    return CF.criterion_status(label, key, sampler, erratum, model.dilute_scene(), sonine_gen.evaluate_dilute, n_roots)
+
+
+def check_statement(start, end, scene_name, n_points: int = N_POINTS, claims=None):
+    """[(LaTeX, worst error)] of the claims of one passage of STATEMENTS on ``scene_name``."""
+    return CF.check_statement(start, end, getattr(model, scene_name)(), CF.seed_of(scene_name), n_points, claims)
 
 
 def main() -> int:
