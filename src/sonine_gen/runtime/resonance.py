@@ -15,6 +15,10 @@ at which grad ln T relaxes in the homogeneous dynamics (2 gamma*/theta + zeta*/2
 d/dt of 2.13).  Where it is negative the temperature gradient relaxes faster than the
 tracer's velocity distribution, the response A0 . grad ln T is not slaved to the gradient,
 and at detT_1 = 0 D^T*[1] has a pole (the "determinant" poles of the marginal-curve tracer).
+
+Zeros and poles of a pole-carrying output on a grid are told apart by :func:`classify`: a
+sign change of the output times its :func:`denominators` is a zero, one of a denominator a
+pole.  ``segregate.marginal_curve`` and :func:`sign_changes` (``make limits``) both use it.
 """
 
 from __future__ import annotations
