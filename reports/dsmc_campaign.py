@@ -19,7 +19,9 @@ import sys
 from pathlib import Path
 
 import sonine_gen
+from reports import markdown
 from sonine_gen.simulation import dsmc
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "dsmc"
 SYSTEMS = [(8.0, 2.0), (0.5, 0.5 ** (1 / 3)), (10.0, 5.0), (0.5, 0.5)]
@@ -72,18 +74,17 @@ def run_all(points, path: Path):
 
 
 def table(records) -> list[str]:
-    lines = ["| tag | μ | ω | α0 | θ DSMC | θ theory | τ0 DSMC | τ0 theory | D0* DSMC | D0*[1] | D0*[2] "
-             "| (DSMC−[2])/err | a2 grains | a2 tracers |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = []
     for r in records:
         th = sonine_gen.evaluate(**{k: r[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")})
-        lines.append(
-            f"| {r['tag']} | {r['mu']:g} | {r['omega']:.4g} | {r['alpha0']:g} | {r['theta']:.5f} ± {r['theta_err']:.5f} "
-            f"| {float(th['theta']):.5f} | {r['tau0']:.5f} ± {r['tau0_err']:.5f} | {float(th['tau0']):.5f} "
-            f"| {r['D0']:.5f} ± {r['D0_err']:.5f} | {float(th['D0_1']):.5f} | {float(th['D0_2']):.5f} "
-            f"| {(r['D0'] - float(th['D0_2'])) / r['D0_err']:+.1f} | {r['a2']:+.4f} ± {r['a2_err']:.4f} "
-            f"| {r['a2_0']:+.4f} ± {r['a2_0_err']:.4f} |")
-    return lines
+        rows.append([r["tag"], f"{r['mu']:g}", f"{r['omega']:.4g}", f"{r['alpha0']:g}",
+                     f"{r['theta']:.5f} ± {r['theta_err']:.5f}", f"{float(th['theta']):.5f}",
+                     f"{r['tau0']:.5f} ± {r['tau0_err']:.5f}", f"{float(th['tau0']):.5f}",
+                     f"{r['D0']:.5f} ± {r['D0_err']:.5f}", f"{float(th['D0_1']):.5f}", f"{float(th['D0_2']):.5f}",
+                     f"{(r['D0'] - float(th['D0_2'])) / r['D0_err']:+.1f}", f"{r['a2']:+.4f} ± {r['a2_err']:.4f}",
+                     f"{r['a2_0']:+.4f} ± {r['a2_0_err']:.4f}"])
+    return markdown.table(["tag", "μ", "ω", "α0", "θ DSMC", "θ theory", "τ0 DSMC", "τ0 theory", "D0* DSMC", "D0*[1]",
+                           "D0*[2]", "(DSMC−[2])/err", "a2 grains", "a2 tracers"], rows)
 
 
 def main() -> int:
