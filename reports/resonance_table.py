@@ -10,26 +10,29 @@ import numpy as np
 
 import sonine_gen
 from sonine_gen.runtime import resonance
+
 OMEGAS = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0)
 
 
-def poles(omega, alpha, phi, tex=0.1, key="relax_ratio", at=1.0):
-    """m0/m where output ``key`` crosses ``at`` along sigma0/sigma = ``omega``."""
+def poles(omega, alpha, phi, tex=0.1, cause="resonance"):
+    """m0/m of the poles of cause ``cause`` (``resonance.denominators``: "resonance",
+    relax_ratio = 1, or "determinant", detT_1 = 0) along sigma0/sigma = ``omega``."""
     mu = np.geomspace(0.05, 50, 400)
-    r = sonine_gen.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha, phi=phi, tex=tex)[key]
 
-    def f(m):
-        return float(sonine_gen.evaluate(mu=m, omega=omega, alpha=alpha, alpha0=alpha, phi=phi, tex=tex)[key]) - at
+    def den(m):
+        out = sonine_gen.evaluate(mu=m, omega=omega, alpha=alpha, alpha0=alpha, phi=phi, tex=tex)
+        return resonance.denominators(out, 1)[cause]
 
-    return [resonance.bisect(f, mu[i], mu[i + 1]) for i in np.where(np.diff(np.sign(r - at)))[0]]
+    (cells,) = resonance.sign_change_cells(den(mu))
+    return [resonance.bisect(lambda m: float(den(m)), mu[i], mu[i + 1]) for i in cells]
 
 
 def main() -> int:
-    for key, at, what in (("relax_ratio", 1.0, "relax_ratio = 1"), ("detT_1", 0.0, "detT_1 = 0")):
+    for cause, what in (("resonance", "relax_ratio = 1"), ("determinant", "detT_1 = 0")):
         print(f"m0/m at {what} (T_ex* = 0.1), columns sigma0/sigma = " + ", ".join(map(str, OMEGAS)))
         for alpha in (1.0, 0.8, 0.7):
             for phi in (0.2, 0.1):
-                cells = [",".join(f"{p:.4g}" for p in poles(om, alpha, phi, key=key, at=at)) or "-" for om in OMEGAS]
+                cells = [",".join(f"{p:.4g}" for p in poles(om, alpha, phi, cause=cause)) or "-" for om in OMEGAS]
                 print(f"  alpha = alpha0 = {alpha}, phi = {phi}:  " + "  ".join(f"{c:>8}" for c in cells))
     return 0
 

@@ -130,7 +130,7 @@ def regularised(lam, dens: dict):
     return lam * np.prod(list(dens.values()), axis=0)
 
 
-def _cells(f):
+def sign_change_cells(f):
     """Index arrays of the grid cells (k, k + 1) along the last axis where ``f`` changes sign."""
     s = np.sign(f)
     return np.nonzero(s[..., :-1] * s[..., 1:] < 0)
@@ -142,7 +142,8 @@ def classify(lam, dens: dict) -> dict:
     ``lam``), and for each cause of ``dens`` the cells where that denominator changes sign
     (poles: breakdowns of the normal solution, not marginal curves).  Returns {kind: index
     arrays of the left ends of the cells, as ``np.nonzero``}."""
-    return {"zero": _cells(regularised(lam, dens))} | {cause: _cells(den) for cause, den in dens.items()}
+    cells = {"zero": sign_change_cells(regularised(lam, dens))}
+    return cells | {cause: sign_change_cells(den) for cause, den in dens.items()}
 
 
 def sign_changes(x, lam, dens: dict) -> list[tuple[str, float, float]]:
