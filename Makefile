@@ -38,7 +38,7 @@ tex-deps:
 	fi
 
 test: check-generated tex-deps
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n 2
 
 bench: generated
 	$(PY) -m benchmarks.bench_evaluate --csv docs/figures/speed_accuracy.csv

@@ -50,13 +50,19 @@ def test_header_names_the_producer(name):
 
 
 def test_regeneration_is_deterministic_and_matches_committed(tmp_path):
-    outs = []
-    for i in range(2):
-        out = tmp_path / f"run{i}"
-        res = subprocess.run([sys.executable, "-m", "sonine_gen.build", "--out", str(out)],
-                             capture_output=True, text=True, env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": str(i + 1)})
-        assert res.returncode == 0, res.stderr
-        outs.append(out)
+    """Two builds with hash seeds 1 and 2 (set explicitly, so the build keeps them; the two run
+    side by side on the two cores) equal each other and the committed files, which `make`
+    writes with the default seed 0."""
+    runs = []
+    for seed in (1, 2):
+        out = tmp_path / f"seed{seed}"
+        runs.append((out, subprocess.Popen([sys.executable, "-m", "sonine_gen.build", "--out", str(out)],
+                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                           env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": str(seed)})))
+    for out, proc in runs:
+        _, err = proc.communicate()
+        assert proc.returncode == 0, err
+    outs = [out for out, _ in runs]
     names = sorted(p.name for p in outs[0].iterdir())
     assert names == sorted(p.name for p in GEN.iterdir() if p.suffix in (".py", ".tex", ".c"))
     match, mismatch, errors = filecmp.cmpfiles(outs[0], outs[1], names, shallow=False)
