@@ -34,11 +34,15 @@ def host_coefficients(m, ss, drag: Drag) -> Host:
                  latex=r"\nu_\kappa^*")
     a_star = define("a_star", (1 + 3 * 2 ** (d - 3) / (d + 2) * chi * ph * (1 + alpha) ** 2 * (2 * alpha - 1))
                     / (nuk + gamma - sp.Rational(3, 2) * zeta), "a5", latex="a^*")
-    # n d zeta/dn - 2 n gamma (1/theta - 1) d ln gamma/dn of 3.8, reduced.  At the steady state
-    # 2 gamma* (1/theta - 1) = zeta* (2.18), so Phi = zeta* (1 + phi dln chi - phi dln R): the
-    # difference of two O(1 - alpha) terms of the printed form (relative error eps/(1 - alpha),
-    # 1e-3 at 1 - alpha = 1e-12) becomes one product
-    Phi = define("Phi_n", zeta * (1 + phi_dlnchi - drag.phi_dlnR), latex=r"\Phi")
+    # n d zeta/dn - 2 n gamma (1/theta - 1) d ln gamma/dn of 3.8, reduced (zeta* ~ chi,
+    # gamma ~ R); at the steady state 2 gamma* (1/theta - 1) = zeta* (2.18), so the rewrite
+    # makes it zeta* (1 + phi dln chi - phi dln R): the difference of two O(1 - alpha) terms
+    # (relative error eps/(1 - alpha), 1e-3 at 1 - alpha = 1e-12) becomes one product
+    printed = zeta * (1 + phi_dlnchi) - 2 * gamma * (1 / ss.theta - 1) * drag.phi_dlnR
+    Phi = define("Phi_n", printed, latex=r"\Phi")
+    m.rewrite("phi_steady_state", "Phi of 3.8 through the steady state 2.18: zeta* (1 + phi dln chi - phi dln R)",
+              lambda e: e.replace(lambda z: z == printed, lambda z: zeta * (1 + phi_dlnchi - drag.phi_dlnR)),
+              ["Phi_n"], identities={zeta: 2 * gamma * (1 / ss.theta - 1)})
     c_star = define("c_star", (a_star * Phi + 3 * 2 ** (d - 2) / (d + 2) * chi * ph * (1 + alpha)
                                * (1 + phi_dlnchi / 2) * alpha * (alpha - 1)) / (nuk + 3 * gamma), "a6", latex="c^*")
     return Host(nuk, a_star, c_star, Phi)

@@ -33,9 +33,10 @@ class Steps:
         self.S[name] = sym
         return sym
 
-    def rewrite(self, name: str, doc: str, value, steps) -> Rewrite:
-        """Register a numerical rewrite of the named steps (applied by Scene.rewritten)."""
-        rw = Rewrite(name, doc, value, tuple(steps))
+    def rewrite(self, name: str, doc: str, value, steps, identities=None) -> Rewrite:
+        """Register a numerical rewrite of the named steps (applied by Scene.rewritten);
+        ``identities``: relations its check may use (e.g. the steady state 2.18)."""
+        rw = Rewrite(name, doc, value, tuple(steps), dict(identities or {}))
         self.rewrites.append(rw)
         return rw
 
