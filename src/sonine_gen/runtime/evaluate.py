@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sonine_gen.generated import state_d3
+from sonine_gen.generated import sonine_tables_d3, state_d3
 from sonine_gen.generated import tracer_d2 as _disks
 from sonine_gen.generated import tracer_d3 as _general
 from sonine_gen.generated import tracer_dilute_d3 as _dilute
@@ -17,8 +17,9 @@ from sonine_gen.generated import tracer_dry_d3 as _dry
 from sonine_gen.runtime import higher_order
 
 OUTPUT_KEYS = _general.OUTPUT_KEYS
-#: highest Sonine order of ``evaluate(order=N)`` (sonine_tables_d3 and the quadrature rules)
-MAX_ORDER = 12
+#: highest Sonine order of ``evaluate(order=N)``: the size of the generated exact tables
+#: (derivations/sonine_tables.N_MAX, written there once)
+MAX_ORDER = sonine_tables_d3.LAGUERRE.shape[0]
 
 
 def _check_order(order) -> None:

@@ -46,6 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from sonine_gen.generated import state_d3
+from sonine_gen.generated._runtime import _check_range
 
 D = 3
 
@@ -64,9 +65,9 @@ class Params:
     def __post_init__(self):
         for k, (lo, hi, _doc) in state_d3.PARAMS.items():  # the model's ranges, written once
             x, interval = getattr(self, k), state_d3.INTERVALS[k]
-            closed = interval[-1] == "]"
-            if not (isinstance(x, (int, float)) and lo < x and (x <= hi if closed else x < hi)):
-                raise ValueError(f"{k} must lie in {interval}, got {x!r}")
+            if not isinstance(x, (int, float)) or isinstance(x, bool):
+                raise ValueError(f"{k} must be a real number in {interval}, got {x!r}")
+            _check_range(k, np.asarray(float(x)), lo, hi, interval)  # the generated modules' own check
 
     def state(self) -> dict:
         """Steady state, closures and relaxation rates of the theory at this point (generated
