@@ -142,12 +142,18 @@ def tau0_root(m, zeta0_of_beta, beta_, u, th, lam0):
     # P taken at the first such root: its error is then of second order in the variation of P
     guess1 = define("tau0_m1_guess1", linear_root(P_s), latex=r"(\tau_0 - 1)_1", aid=True)
     guess_x = define("tau0_m1_guess", linear_root(res.P.subs(x, guess1)), latex=r"(\tau_0 - 1)_2", aid=True)
+    # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta) as printed from 2.27, 2.29 in x (with
+    # 1/theta - 1 = u (u + 2)); the rewrite elastic_bracket turns it into res.residual
+    printed = (1 + x) * zeta0_of_beta.subs(beta_, mu / (1 + x)) + 2 * gamma0_ * (x - u * (u + 2))
+    m.rewrite("elastic_bracket", "the bracket M (1 + beta)(1 + alpha0) - 2 of zeta0* (2.27) from x = tau0 - 1, "
+              "and the tau0 residual as P(x) [(1 - alpha0) + a x] + 2 gamma0* (x - u (u + 2))",
+              lambda e: res.residual if e == printed else e, ["tau0_m1"])
     m.steps.append(
         Root(
             x,
-            # tau0 zeta0*(tau0) + 2 gamma0* (tau0 - 1/theta): convex in tau0 on tau0 > 0 and
-            # increasing at the root (docs/steady_state.md); its unique positive root is physical.
-            res.residual,
+            # convex in tau0 on tau0 > 0 and increasing at the root (docs/steady_state.md);
+            # its unique positive root is physical.
+            printed,
             start_x,
             doc="tau0 - 1, tau0 = T0/T the temperature ratio",
             label="2.29",

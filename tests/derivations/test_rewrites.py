@@ -8,7 +8,7 @@ from derivations import scenes
 
 BUILT = {"tracer_d3": scenes.general_scene, "tracer_dilute_d3": scenes.dilute_scene,
          "tracer_d2": scenes.disk_scene, "tracer_dry_d3": scenes.dry_scene}
-SUSPENSION = {"one_minus_alpha_squared", "s0_polynomials", "phi_steady_state", "drag_difference"}
+SUSPENSION = {"one_minus_alpha_squared", "elastic_bracket", "s0_polynomials", "phi_steady_state", "drag_difference"}
 EXPECTED = {"tracer_d3": SUSPENSION, "tracer_dilute_d3": SUSPENSION, "tracer_d2": SUSPENSION,
             "tracer_dry_d3": {"one_minus_alpha_squared"}}
 
