@@ -4,7 +4,8 @@ Consecutive definitions are grouped into blocks between the roots; each block go
 SymPy's common-subexpression elimination once, so shared factors (powers of beta, the
 prefactors of Appendix C, ...) are computed once.  Each root becomes a :class:`Solve`: the
 residual and its derivative, with what does not depend on the root hoisted before the
-iteration.  One plan for every backend (numpy, C), so they compute the same operations.
+iteration.  Last, the power rule (``rewriting.POWER_EXPANSION``) decides which powers of the
+plan are products.  One plan for every backend (numpy, C), so they compute the same operations.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from sonine_gen.engine.rewriting import POWER_EXPANSION, PowerExpansion
 from sonine_gen.engine.scene import Def, Root, Scene
 
 
@@ -34,6 +36,20 @@ class Solve:
     residual: list[Assignment]
     f: sp.Expr
     fp: sp.Expr
+
+
+@dataclass(frozen=True)
+class Plan:
+    """``steps`` in evaluation order, the ``outputs`` (key -> expression) and ``products``:
+    the powers of both that the power rule writes as products (Pow -> ``rewriting.Product``),
+    which every printer spells and none decides."""
+
+    steps: list
+    outputs: dict
+    products: dict
+
+    def __iter__(self):
+        return iter(self.steps)
 
 
 def block_assignments(defs: list[Def], prefix: str) -> list[Assignment]:
@@ -61,10 +77,11 @@ def block_assignments(defs: list[Def], prefix: str) -> list[Assignment]:
     return out
 
 
-def evaluation_plan(scene: Scene) -> list[Assignment | Solve]:
+def evaluation_plan(scene: Scene, powers: PowerExpansion | None = POWER_EXPANSION) -> Plan:
     """The steps of the (pruned) scene as printers consume them: consecutive definitions
     grouped into blocks between the roots, each block CSE'd once (temporaries
-    ``_c<block>_<i>``), and one :class:`Solve` per root (temporaries ``_r<block>_<i>``).
+    ``_c<block>_<i>``), and one :class:`Solve` per root (temporaries ``_r<block>_<i>``),
+    with the products of the power rule ``powers`` (None: every power stays a power).
     One plan for every backend, so the numpy and C evaluators compute the same thing."""
     if not scene._pruned:
         scene = scene.pruned()
@@ -94,7 +111,20 @@ def evaluation_plan(scene: Scene) -> list[Assignment | Solve]:
         repl, (fr, fpr) = sp.cse([f_h, fp_h], symbols=sp.numbered_symbols(f"_r{nblock}_"), order="canonical")
         plan.append(Solve(s, [Assignment(a, b) for a, b in repl], fr, fpr))
     flush()
-    return plan
+    outputs = dict(scene.outputs)
+    return Plan(plan, outputs, powers.decide(_expressions(plan, outputs)) if powers else {})
+
+
+def _expressions(plan: list, outputs: dict) -> list:
+    """Every expression a printer prints: assignments, root start/guess/residuals, outputs."""
+    out = []
+    for a in plan:
+        if isinstance(a, Assignment):
+            out.append(a.expr)
+        else:
+            out += [t.expr for t in a.residual] + [a.f, a.fp, a.root.start]
+            out += [] if a.root.guess is None else [a.root.guess]
+    return out + list(outputs.values())
 
 
 def _hoist(e: sp.Expr, x: sp.Symbol, table: dict, prefix: str) -> sp.Expr:

@@ -7,13 +7,17 @@ its equivalence check; a scene lists the rewrites it uses, and :meth:`Scene.rewr
 applies them once, before pruning, so that the evaluation plan of every printer and the
 formula sheet see the same expressions.  A rewrite that changes none of its steps raises
 (a query that silently stops matching would silently lose the accuracy).
+
+:class:`PowerExpansion` is the one rule that acts on the evaluation plan instead of the
+steps (after CSE, so that shared powers stay shared): it decides, once per plan, which powers
+are written as products of the base and its square root; the printers only spell them.
 """
 
 from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import sympy as sp
 
@@ -79,3 +83,63 @@ def apply(rewrites, steps, scene_name: str):
         if present and not changed:
             raise ValueError(f"{scene_name}: rewrite {rw.name!r} changes none of its steps {present}")
     return steps, applied
+
+
+class Product(NamedTuple):
+    """x**e = (x * ... * x [* sqrt(x)])**sign: ``full`` factors x, ``half`` one sqrt(x)."""
+
+    full: int
+    half: bool
+    inverse: bool
+
+    def value(self, base: sp.Expr) -> sp.Expr:
+        """The product as a SymPy expression (for the check)."""
+        p = sp.Mul(*([base] * self.full), sp.sqrt(base) if self.half else 1, evaluate=False)
+        return 1 / p if self.inverse else p
+
+
+@dataclass(frozen=True)
+class PowerExpansion:
+    """An integer or half-integer power x**e with 2 < |2e| <= 2 * ``max_expanded`` is written
+    as a product of |e| (rounded down) factors x and one sqrt(x) for the half, inverted for
+    e < 0.  numpy's ``**`` and C's ``pow`` are a libm ``pow`` call per element (numpy
+    special-cases only 2, -1 and 1/2); a product is several times cheaper and no less accurate
+    here (docs/performance.md)."""
+
+    name: str = "power_expansion"
+    max_expanded: int = 6  # the scenes use |exponent| up to 11/2
+
+    def __call__(self, exponent: sp.Expr) -> Product | None:
+        """The product for x**exponent, or None where the power stays a power."""
+        twice = 2 * sp.sympify(exponent)
+        if not (twice.is_Integer and 2 < abs(twice) <= 2 * self.max_expanded):
+            return None
+        k = abs(int(twice))
+        return Product(k // 2, bool(k % 2), bool(twice < 0))
+
+    def decide(self, exprs) -> dict:
+        """Pow -> Product for every power of ``exprs`` the rule expands.  A negative power is
+        recorded with its reciprocal too: a printer writes a*b**-3 as a/b**3."""
+        out: dict = {}
+        for e in exprs:
+            for p in sp.sympify(e).atoms(sp.Pow):
+                for q in (p, sp.Pow(p.base, -p.exp, evaluate=False)):
+                    prod = self(q.exp)
+                    if prod is not None:
+                        out[q] = prod
+        return out
+
+    def check(self, products: dict, digits: int = 40) -> float:
+        """Largest relative difference of x**e and its product at a random positive base, per
+        recorded power: 0 up to ``digits`` when every decision is an identity."""
+        rng = random.Random(self.name)
+        worst = 0.0
+        for p, prod in products.items():
+            x = sp.Rational(rng.randint(11, 389), 100)
+            a, b = sp.N(x**p.exp, digits), sp.N(prod.value(x), digits)
+            worst = max(worst, float(abs(a - b) / abs(a)))
+        return worst
+
+
+#: the power rule of every generated module (numpy and C)
+POWER_EXPANSION = PowerExpansion()

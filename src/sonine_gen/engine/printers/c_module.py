@@ -25,7 +25,8 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter, known_functions_C99
 from sympy.printing.precedence import PRECEDENCE
 
-from sonine_gen.engine.printers.powers import MAX_EXPANDED, Product, expansion, product_text
+from sonine_gen.engine.printers.powers import product_text
+from sonine_gen.engine.rewriting import POWER_EXPANSION
 from sonine_gen.engine.plan import Assignment, count_ops, evaluation_plan
 from sonine_gen.engine.scene import Scene
 from sonine_gen.runtime.c_abi import META_SYMBOL, entry_point
@@ -52,15 +53,15 @@ _LIBM = {v for v in known_functions_C99.values() if isinstance(v, str)} | {
 
 
 class _CPrinter(C99CodePrinter):
-    """C99 printer with numpy's operations (see the module docstring) and no math.h macros.
-    ``expand_powers``: integer and half-integer powers up to :data:`MAX_EXPANDED` as products
-    (x*x*x, x*x*sqrt(x)) instead of ``pow``, which is most of the kernel's time."""
+    """C99 printer with numpy's operations (see the module docstring) and no math.h macros;
+    ``products``: the plan's products of the power rule (x*x*x, x*x*sqrt(x)) instead of
+    ``pow``, which is most of the kernel's time."""
 
     reserved_words = C99CodePrinter.reserved_words | _LIBM
 
-    def __init__(self, expand_powers: bool = True):
+    def __init__(self, products=None):
         super().__init__({"math_macros": {}})
-        self.expand_powers = expand_powers
+        self.products = products or {}
 
     def _print_Integer(self, expr):
         return f"{int(expr)}.0"
@@ -85,10 +86,10 @@ class _CPrinter(C99CodePrinter):
             return f"sqrt({self._print(b)})"
         if e == -sp.S.Half:
             return f"(1.0/sqrt({self._print(b)}))"
-        p = expansion(e) if self.expand_powers else (Product(2, False, False) if e == 2 else None)
-        if p is not None:  # the rule of printers/powers.py (x*x even without expand_powers)
+        p = self.products.get(expr)
+        if p is not None or e == 2:  # x*x even without the power rule, as numpy squares
             base = self.parenthesize(b, PRECEDENCE["Mul"], strict=True)
-            return product_text(p, base, f"sqrt({self._print(b)})", "1.0")
+            return product_text(p or POWER_EXPANSION(2), base, f"sqrt({self._print(b)})", "1.0")
         return f"pow({self._print(b)}, {self._print(e)})"
 
 
@@ -106,7 +107,6 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
     the same SymPy and scene give the same bytes."""
     scene = scene.pruned()
     fn = entry_point(scene.name)
-    pr = _CPrinter(expand_powers)
 
     def name(sym: sp.Symbol) -> str:
         s = pr.doprint(sym)
@@ -114,7 +114,8 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
             raise ValueError(f"{scene.name}: quantity {s!r} clashes with a name of the C loop")
         return s
 
-    plan = evaluation_plan(scene)
+    plan = evaluation_plan(scene, POWER_EXPANSION if expand_powers else None)
+    pr = _CPrinter(plan.products)
     roots = [a.root for a in plan if not isinstance(a, Assignment)]
     keys = list(scene.outputs)
     meta = {
@@ -130,7 +131,7 @@ def c_source(scene: Scene, producer: str, *, expand_powers: bool = True) -> str:
     )
     doc += "\n\nOutputs out[k]:\n" + "\n".join(f"  {k}: {key}" for k, key in enumerate(keys))
     doc += f"\n\nOperations: {count_ops(scene)} (SymPy count_ops of the emitted steps)."
-    doc += "\nPowers: " + (f"products up to |exponent| {MAX_EXPANDED}, else pow." if expand_powers
+    doc += "\nPowers: " + (f"products up to |exponent| {POWER_EXPANSION.max_expanded}, else pow." if expand_powers
                            else "pow, except x**2 = x*x, x**-1 = 1.0/x, x**(+-1/2) by sqrt.")
     L.append("/*\n" + "\n".join((" * " + line).rstrip() for line in doc.replace("*/", "* /").splitlines()) + "\n */\n")
     L += ["#include <float.h>", "#include <math.h>", "", f"#define SONINE_MAXITER {MAXITER}", ""]

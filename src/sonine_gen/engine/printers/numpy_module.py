@@ -16,9 +16,10 @@ from pathlib import Path
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import PRECEDENCE
 
 from sonine_gen.engine.plan import Assignment, count_ops, evaluation_plan
-from sonine_gen.engine.printers.powers import expansion, product_text
+from sonine_gen.engine.printers.powers import product_text
 from sonine_gen.engine.scene import Scene
 
 HEADER = '''\
@@ -33,15 +34,19 @@ HEADER = '''\
 
 
 class _Printer(NumPyPrinter):
-    """NumPy printer with elementwise Min/Max (SymPy prints amin/amax over an axis) and small
-    integer and half-integer powers as products of the base and numpy.sqrt of it."""
+    """NumPy printer with elementwise Min/Max (SymPy prints amin/amax over an axis) and the
+    plan's products (``Plan.products``) spelled with numpy.sqrt."""
+
+    def __init__(self, settings, products=None):
+        super().__init__(settings)
+        self.products = products or {}
 
     def _print_Pow(self, expr, rational=False):
         b, e = expr.base, expr.exp
-        p = None if e == 2 else expansion(e)  # numpy squares natively
+        p = None if e == 2 else self.products.get(expr)  # numpy squares natively
         if p is None:
             return super()._print_Pow(expr, rational=rational)
-        base = self.parenthesize(b, 60, strict=True)  # 60: PRECEDENCE["Mul"], binds the product
+        base = self.parenthesize(b, PRECEDENCE["Pow"], strict=True)  # a power as base: (x**a)*(x**a)
         return product_text(p, base, f"numpy.sqrt({self._print(b)})", "1")
 
     def _print_Min(self, expr):
@@ -57,8 +62,8 @@ class _Printer(NumPyPrinter):
         return out
 
 
-def _printer() -> _Printer:
-    return _Printer({"fully_qualified_modules": True, "allow_unknown_functions": False})
+def _printer(products=None) -> _Printer:
+    return _Printer({"fully_qualified_modules": True, "allow_unknown_functions": False}, products)
 
 
 def _pyname(sym: sp.Symbol) -> str:
@@ -76,7 +81,8 @@ def runtime_module(producer: str) -> str:
 
 def numpy_module(scene: Scene, producer: str) -> str:
     scene = scene.pruned()
-    pr = _printer()
+    plan = evaluation_plan(scene)
+    pr = _printer(plan.products)
     params = scene.inputs
     argnames = [p.symbol.name for p in params]
     lines: list[str] = []
@@ -108,7 +114,7 @@ def numpy_module(scene: Scene, producer: str) -> str:
     # Roots: one residual function each.
     body: list[str] = []
     ind = "    "
-    for a in evaluation_plan(scene):
+    for a in plan:
         if isinstance(a, Assignment):
             comment = f"  # {a.label}" if a.label else ""
             body.append(f"{ind}{_pyname(a.name)} = {pr.doprint(a.expr)}{comment}")
