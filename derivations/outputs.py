@@ -35,6 +35,11 @@ BASE = {
     "relax_ratio": "C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 "
                    "(docs/resonance.md)",
     "Phi": "Phi, the coupling of D* to D^T* (b21)",
+    "phi_dlnchi": "phi dln chi/dphi, density derivative of the grains' contact value (5.1)",
+    "n_sigma_d": "n sigma^d = 6 phi/pi, reduced density of the grains (2.9)",
+    "nu_kappa": "nu_kappa*, reduced collision frequency of the grains' heat flux (a7)",
+    "a_star": "a* = nu T^2 a, the grains' thermal Sonine coefficient, 2nd Sonine (a5)",
+    "c_star": "c* = nu n T c, the grains' density Sonine coefficient, 2nd Sonine (a6)",
     "detT_1": "nu1* + gamma0* - 2 gamma*/theta - zeta*/2, the first-Sonine D^T* rate (<= 0: D^T* in doubt)",
     "detT_2": "determinant of the 2x2 D^T* Sonine system (b15)",
     "det0_2": "determinant of the 2x2 D0*, D*, D_U* Sonine system (b18.1)",

@@ -88,6 +88,39 @@ def state_scene() -> Scene:
     return Scene("state_d3", STATE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_KEYS), g.rewrites)
 
 
+HOST_KEYS = ["theta", "gamma", "zeta", "chi", "phi_dlnchi", "Phi", "n_sigma_d", "nu_kappa", "a_star", "c_star"]
+HOST_DILUTE_KEYS = ["theta", "gamma", "zeta", "Phi", "nu_kappa", "a_star", "c_star"]
+
+HOST_DOC = """The grains alone (the host) of the general d = 3 suspension: their steady state, the inputs
+of their first-order Chapman-Enskog problem at Sonine order N (derivations/host_sonine.py,
+sonine_gen.host) and its second-Sonine solution a* (a5), c* (a6).  Inputs alpha, phi, tex;
+same values as tracer_d3."""
+
+HOST_DILUTE_DOC = """The grains alone (the host) in the dilute limit (phi -> 0 at fixed lambda), d = 3: steady
+state, nu_kappa*, Phi and the second-Sonine a* (a5), c* (a6) (sonine_gen.host_dilute).
+chi = 1 and no collisional transfer.  Same values as tracer_dilute_d3."""
+
+
+def _host(parent: Scene, name: str, doc: str, keys: list, inputs: list, extra: dict) -> Scene:
+    outs = {k: parent.outputs[k] if k in parent.outputs else parent.step(k).name for k in keys if k not in extra}
+    outs.update(extra)
+    outs = {k: outs[k] for k in keys}
+    return Scene(name, doc, [PARAMS[k] for k in inputs], parent.steps, outs, outputs.docs(keys), parent.rewrites)
+
+
+@lru_cache(maxsize=None)
+def host_scene() -> Scene:
+    """The general scene cut to the host (DESIGN.md, principle 4)."""
+    return _host(general_scene(), "host_d3", HOST_DOC, HOST_KEYS, ["alpha", "phi", "tex"],
+                 {"n_sigma_d": 6 * phi / sp.pi})
+
+
+@lru_cache(maxsize=None)
+def host_dilute_scene() -> Scene:
+    """The dilute scene cut to the host."""
+    return _host(dilute_scene(), "host_dilute_d3", HOST_DILUTE_DOC, HOST_DILUTE_KEYS, ["alpha", "lam"], {})
+
+
 SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
 suspension, Lambda = Lambda_1 + g* Lambda_g_1, with D0*[1], D*[1], D^T*[1], p*, xi and what
 sonine_gen.validity needs (relax_ratio, detT_1, nu1*, gamma0*).  Same inputs and values as
@@ -224,4 +257,6 @@ SCENES = [
     ("tracer_dry_d3", dry_scene, r"Dry granular mixture (no gas phase): homogeneous cooling state, first Sonine"),
     ("segregation_d3", segregation_scene, r"Segregation: first-Sonine $\Lambda$ of the general scene only"),
     ("state_d3", state_scene, r"Steady state and closures of the general scene (runtime, DSMC)"),
+    ("host_d3", host_scene, r"The grains alone: steady state and second-Sonine $a^*$, $c^*$ (host at order $N$)"),
+    ("host_dilute_d3", host_dilute_scene, r"The grains alone, dilute: steady state and $a^*$, $c^*$"),
 ]

@@ -21,7 +21,7 @@ from pathlib import Path  # noqa: E402
 import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from derivations import scenes, sonine_tables  # noqa: E402
+from derivations import host_sonine, scenes, sonine_tables  # noqa: E402
 from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module, table_module  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -60,6 +60,8 @@ def main(argv: list[str] | None = None) -> int:
         changed.append(write(out / f"{name}.tex", tex))
     tables = table_module.table_module("sonine_tables_d3", sonine_tables.DOC, sonine_tables.tables(3), PRODUCER)
     changed.append(write(out / "sonine_tables_d3.py", tables))
+    tables = table_module.table_module("host_tables_d3", host_sonine.DOC, host_sonine.tables(3), PRODUCER)
+    changed.append(write(out / "host_tables_d3.py", tables))
     head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
     changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in scenes.SCENES], head)))
     print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")

@@ -20,6 +20,7 @@ USE = {
                                 " sonine_gen.validity(sonine_gen.evaluate(mu=8, omega=2, alpha=0.8, alpha0=0.8,"
                                 " phi=0.1, tex=0.1)))",
     "marginal curve": "sonine_gen.marginal_curve([0.5, 1.0, 2.0], alpha=1, alpha0=1, phi=0.2, tex=0.1, g=0)",
+    "host at order 6": "(sonine_gen.host(0.8, 0.2, 1.0, order=6), sonine_gen.host_dilute(0.8, 1.0, order=6))",
     "sweep": "__import__('sonine_gen.runtime.sweep').runtime.sweep.sweep(chunks=2, progress=False, mu=[1.0, 2.0],"
              " omega=2.0, alpha=0.9, alpha0=0.9, phi=0.1, tex=1.0)",
     "compiled loader": "__import__('sonine_gen.runtime.compiled').runtime.compiled.load('segregation_d3')",

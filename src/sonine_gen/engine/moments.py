@@ -213,73 +213,185 @@ def sonine(k: int, xarg) -> sp.Expr:
                          for j in range(k + 1)))
 
 
-def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40):
-    """J_kl = int L_k(x1) V1 . J0[f0M L_l V, fM] (unit densities, chi0 = sbar = 1, m = T = 1,
-    m0 = mu, T0 = tau0, x = m0 V^2/2T0) for k, l < N, as an mpmath matrix at ``dps`` digits.
+class ExactPair:
+    """The pair integrals of :func:`pair_moment` at exact rational parameters (unit densities,
+    chi0 = sbar = 1, m = T = 1, m0 = mu, T0 = tau0), with the integrand held in a sparse ring
+    over QQ (``sympy.polys.rings``), which keeps N = 8 (polynomials of degree 32 in five
+    invariants) to seconds, and the Gaussian and angular integrals at ``dps`` digits.
 
-    The same three steps as :func:`pair_moment`, but with the parameters as exact rationals
-    and the polynomial held in a sparse ring over QQ (``sympy.polys.rings``), which keeps
-    N = 8 (polynomials of degree 32 in five invariants) to seconds.  Used as the
-    high-precision reference of the N-th Sonine approximation."""
-    import mpmath as mp
-    from sympy.polys.domains import QQ
-    from sympy.polys.rings import ring
+    Exposes the dot products of V1, V2, V1' and s as ring elements (``v1sq``, ``v2sq``,
+    ``v1psq``, ``v1v1p``, ``v2v1``, ``v2v1p``, ``v1s``, ``v1ps``) and the Sonine polynomials of
+    x1 = a0 V1^2, x1' = a0 V1'^2 (tracer) and x2 = a V2^2 (host).
 
-    R_, r_, x_, y_, g2_, w_ = ring("r,x,y,g2,w", QQ)
-    mu, tau0, alpha0 = (sp.Rational(v) for v in (mu, tau0, alpha0))
-    a0, a = mu / (2 * tau0), sp.Rational(1, 2)
-    A, b = a0 + a, a0 * a / (a0 + a)
-    k1, q = QQ.convert(a / A), QQ.convert((1 + alpha0) / (1 + mu))
-    v1sq = r_ + 2 * k1 * x_ + k1**2 * g2_
-    v1s = y_ + k1 * w_  # V1 . s
-    dot = v1sq - q * w_ * v1s  # V1 . V1'
-    v1psq = v1sq - 2 * q * w_ * v1s + q**2 * w_**2
-    xs = sp.Symbol("xs")
-    coeffs = [[QQ.convert(c) for c in reversed(sp.Poly(sonine(k, xs).subs(d, dim), xs).all_coeffs())] for k in range(N)]
+    ``alpha0=None`` keeps the kick q = M (1 + alpha0) of V1' = V1 - q (s.g) s a generator of
+    the ring: every moment is a polynomial in q, and :meth:`integrate_q` returns its
+    coefficients (the host's matrices at all alpha from one integration)."""
 
-    def horner(cs, X):
-        acc = R_(0)
+    def __init__(self, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40):
+        import mpmath as mp
+        from sympy.polys.domains import QQ
+        from sympy.polys.rings import ring
+
+        self.ring, r_, x_, y_, g2_, w_, q_ = ring("r,x,y,g2,w,q", QQ)
+        self.dim, self.dps = dim, dps
+        mu, tau0 = sp.Rational(mu), sp.Rational(tau0)
+        a0, a = mu / (2 * tau0), sp.Rational(1, 2)
+        A, b = a0 + a, a0 * a / (a0 + a)
+        k1, k2 = QQ.convert(a / A), QQ.convert(a0 / A)
+        q = q_ if alpha0 is None else QQ.convert((1 + sp.Rational(alpha0)) / (1 + mu))
+        self.a0q, self.aq = QQ.convert(a0), QQ.convert(a)
+        self.w = w_
+        self.v1sq = r_ + 2 * k1 * x_ + k1**2 * g2_
+        self.v2sq = r_ - 2 * k2 * x_ + k2**2 * g2_
+        self.v2v1 = r_ + (k1 - k2) * x_ - k1 * k2 * g2_
+        self.v1s = y_ + k1 * w_  # V1 . s
+        v2s = y_ - k2 * w_
+        self.v1ps = self.v1s - q * w_  # V1' . s
+        self.v1v1p = self.v1sq - q * w_ * self.v1s
+        self.v2v1p = self.v2v1 - q * w_ * v2s
+        self.v1psq = self.v1sq - 2 * q * w_ * self.v1s + q**2 * w_**2
+        self._mp = mp
+        with mp.workdps(dps):
+            self.Am, self.bm, self.D = self.mpq(A), self.mpq(b), mp.mpf(dim)
+            self.norm = (self.mpq(a0) / mp.pi) ** (self.D / 2) * (self.mpq(a) / mp.pi) ** (self.D / 2)
+        self._gauss, self._angrad = {}, {}
+
+    def mpq(self, v):
+        v = sp.Rational(v)
+        return self._mp.mpf(int(v.p)) / int(v.q)
+
+    def sonine_coeffs(self, N: int) -> list:
+        """QQ coefficients of L_k^(d/2)(x), k < N, lowest power first."""
+        from sympy.polys.domains import QQ
+
+        xs = sp.Symbol("xs")
+        return [[QQ.convert(c) for c in reversed(sp.Poly(sonine(k, xs).subs(d, self.dim), xs).all_coeffs())]
+                for k in range(N)]
+
+    def horner(self, cs, X):
+        acc = self.ring(0)
         for c in reversed(cs):
             acc = acc * X + c
         return acc
 
-    a0q = QQ.convert(a0)
-    L1 = [horner(cs, a0q * v1sq) for cs in coeffs]
-    L1p = [horner(cs, a0q * v1psq) for cs in coeffs]
-    with mp.workdps(dps):
-        def mpq(v):
-            return mp.mpf(int(sp.Rational(v).p)) / int(sp.Rational(v).q)
+    def _gauss_G(self, m_, k, l_):  # int d^dG exp(-A G^2) r^m x^k y^l -> {(i, j): coefficient of g2^i w^j}
+        key = (m_, k, l_)
+        if key not in self._gauss:
+            mp, out = self._mp, {}
+            for i, j, n, c in _wick_terms(k, l_):
+                p = self.D / 2 + n
+                out[(i, j)] = out.get((i, j), 0) + self.mpq(c) * mp.pi ** (self.D / 2) * mp.rf(p, m_) * self.Am ** (-p - m_)
+            self._gauss[key] = out
+        return self._gauss[key]
 
-        Am, bm, D = mpq(A), mpq(b), mp.mpf(dim)
-        gcache, acache = {}, {}
+    def _ang_rad(self, i, j):  # angular(j) * radial(2i + j, b)
+        if (i, j) not in self._angrad:
+            mp, D, n = self._mp, self.D, 2 * i + j
+            omega_d = 2 * mp.pi ** (D / 2) / mp.gamma(D / 2)
+            self._angrad[(i, j)] = (mp.pi ** ((D - 1) / 2) * mp.gamma(mp.mpf(j + 1) / 2) / mp.gamma((j + D) / 2)
+                                    * omega_d * mp.gamma((n + D) / 2) / (2 * self.bm ** ((n + D) / 2)))
+        return self._angrad[(i, j)]
 
-        def gauss(m_, k, l_):  # int d^dG exp(-A G^2) r^m x^k y^l -> {(i, j): coefficient of g2^i w^j}
-            key = (m_, k, l_)
-            if key not in gcache:
-                out = {}
-                for i, j, n, c in _wick_terms(k, l_):
-                    p = D / 2 + n
-                    out[(i, j)] = out.get((i, j), 0) + mpq(c) * mp.pi ** (D / 2) * mp.rf(p, m_) * Am ** (-p - m_)
-                gcache[key] = out
-            return gcache[key]
+    def integrate_q(self, F) -> dict:
+        """int dV1 dV2 dsigma Theta(s.g)(s.g) f0M(V1) fM(V2) F for a ring element F, as
+        {power of q: mpf coefficient} (one entry, power 0, when q is a number)."""
+        mp = self._mp
+        with mp.workdps(self.dps):
+            tot: dict = {}
+            for (em, ek, el, eg, ew, eq), c in (F * self.w).items():
+                cm = mp.mpf(int(c.numerator)) / int(c.denominator)
+                for (i, j), gc in self._gauss_G(em, ek, el).items():
+                    tot[eq] = tot.get(eq, 0) + cm * gc * self._ang_rad(eg + i, ew + j)
+            return {e: v * self.norm for e, v in sorted(tot.items())}
 
-        def angrad(i, j):  # angular(j) * radial(2i + j, b)
-            if (i, j) not in acache:
-                n = 2 * i + j
-                omega_d = 2 * mp.pi ** (D / 2) / mp.gamma(D / 2)
-                acache[(i, j)] = (mp.pi ** ((D - 1) / 2) * mp.gamma(mp.mpf(j + 1) / 2) / mp.gamma((j + D) / 2)
-                                  * omega_d * mp.gamma((n + D) / 2) / (2 * bm ** ((n + D) / 2)))
-            return acache[(i, j)]
+    def integrate(self, F):
+        """The moment of :meth:`integrate_q` at a numeric q (mpf)."""
+        with self._mp.workdps(self.dps):
+            return sum(self.integrate_q(F).values(), self._mp.mpf(0))
 
-        norm = (mpq(a0) / mp.pi) ** (D / 2) * (mpq(a) / mp.pi) ** (D / 2)
-        J = mp.matrix(N, N)
+
+    def projections(self, N: int, sq, scale, tests) -> list:
+        """P[k][l] = integrate_q(L_l(scale * sq) tests[k]) for l < N: the perturbation
+        L_l(x), x = scale * sq, expanded in powers of sq, so that each power costs one product
+        by the three-term ``sq`` instead of one by a polynomial of degree l (the moments are
+        linear in the perturbation)."""
+        with self._mp.workdps(self.dps):
+            return self._projections(N, sq, scale, tests)
+
+    def _projections(self, N, sq, scale, tests):
+        coeffs = self.sonine_coeffs(N)
+        out = []
+        for t in tests:
+            powers, acc = [], t
+            for j in range(N):
+                powers.append(self.integrate_q(acc))
+                acc = acc * sq
+            row = []
+            for l_ in range(N):
+                tot: dict = {}
+                for j, c in enumerate(coeffs[l_]):
+                    cj = self.mpq(sp.Rational(c.numerator, c.denominator) * sp.Rational(scale) ** j)
+                    for e, v in powers[j].items():
+                        tot[e] = tot.get(e, 0) + cj * v
+                row.append(tot)
+            out.append(row)
+        return out
+
+
+def _collision_tests(P: ExactPair, N: int, partner: str) -> list:
+    """psi_k-differences L_k(x1') V1' - L_k(x1) V1 dotted with V1 (tracer perturbed) or V2
+    (host perturbed), k < N."""
+    coeffs = P.sonine_coeffs(N)
+    out = []
+    for cs in coeffs:
+        Lk, Lkp = P.horner(cs, P.a0q * P.v1sq), P.horner(cs, P.a0q * P.v1psq)
+        out.append(Lkp * P.v1v1p - Lk * P.v1sq if partner == "tracer" else Lkp * P.v2v1p - Lk * P.v2v1)
+    return out
+
+
+def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40, perturbed: str = "tracer"):
+    """J_kl = int L_k(x1) V1 . J0[f0M L_l V, fM] (``perturbed="tracer"``) or
+    int L_k(x1) V1 . J0[f0M, fM L_l(x2) V] (``perturbed="host"``: the collision partner
+    perturbed), unit densities, chi0 = sbar = 1, m = T = 1, m0 = mu, T0 = tau0,
+    x1 = m0 V1^2/2T0, x2 = m V2^2/2T, for k, l < N, as an mpmath matrix at ``dps`` digits
+    (:class:`ExactPair`).  The high-precision reference of the N-th Sonine approximation;
+    with mu = tau0 = 1, alpha0 = alpha the sum of the two is minus the linearised Boltzmann
+    operator of identical particles (:func:`host_collision_tables` keeps alpha free).
+    ``alpha0=None``: each entry a dict {power of q: coefficient}, q = (1 + alpha0)/(1 + mu)."""
+    if perturbed not in ("tracer", "host"):
+        raise ValueError(f"perturbed must be 'tracer' or 'host', got {perturbed!r}")
+    P = ExactPair(mu, tau0, alpha0, dim=dim, dps=dps)
+    tests = _collision_tests(P, N, perturbed)
+    sq, scale = (P.v1sq, P.a0q) if perturbed == "tracer" else (P.v2sq, P.aq)
+    rows = P.projections(N, sq, scale, tests)
+    if alpha0 is None:
+        return rows
+    with P._mp.workdps(dps):
+        J = P._mp.matrix(N, N)
         for k in range(N):
             for l_ in range(N):
-                F = L1[l_] * (L1p[k] * dot - L1[k] * v1sq) * w_
-                tot = mp.mpf(0)
-                for (em, ek, el, eg, ew), c in F.items():
-                    cm = mp.mpf(int(c.numerator)) / int(c.denominator)
-                    for (i, j), gc in gauss(em, ek, el).items():
-                        tot += cm * gc * angrad(eg + i, ew + j)
-                J[k, l_] = tot * norm
+                J[k, l_] = sum(rows[k][l_].values(), P._mp.mpf(0))
         return J
+
+
+def laguerre_transfer_rows(N: int, mu, tau0, alpha0, host_weight, *, dim: int = 3, dps: int = 40):
+    """K_k = int L_k(x1) V1 . K0[fM Q] (3.16, weak form: f0M(V1) fM(V2) Q(x2) s.[psi(V1) -
+    psi(V1')] with psi = L_k(x1) V1), k < N, for the polynomial Q(x2) = sum_j host_weight[j]
+    x2^j (rationals), x2 = m V2^2/2T; unit densities, chi0 = sbar = 1 (multiply by
+    n0 n chi0 sbar^d).  Q = x2 - d/2 is T d ln fM/dT (3.11), Q = 1 gives K0[fM] (3.13).
+    An mpmath vector, or with ``alpha0=None`` a list of {power of q: coefficient}."""
+    from sympy.polys.domains import QQ
+
+    P = ExactPair(mu, tau0, alpha0, dim=dim, dps=dps)
+    Q = P.horner([QQ.convert(sp.Rational(c)) for c in host_weight], P.aq * P.v2sq)
+    out = []
+    for cs in P.sonine_coeffs(N):
+        F = Q * (P.horner(cs, P.a0q * P.v1sq) * P.v1s - P.horner(cs, P.a0q * P.v1psq) * P.v1ps)
+        out.append(P.integrate_q(F))
+    if alpha0 is None:
+        return out
+    with P._mp.workdps(dps):
+        vec = P._mp.matrix(N, 1)
+        for k, v in enumerate(out):
+            vec[k] = sum(v.values(), P._mp.mpf(0))
+        return vec

@@ -10,6 +10,9 @@ from sonine_gen.engine.printers.numpy_module import HEADER
 
 
 def _row(values) -> str:
+    """A row, or a nested list of rows (tables of more than two axes)."""
+    if values and isinstance(values[0], (list, tuple)):
+        return "[" + ", ".join(_row(v) for v in values) + "]"
     return "[" + ", ".join(repr(float(v)) for v in values) + "]"  # a Rational rounds once, exactly
 
 

@@ -1,0 +1,101 @@
+"""The host (the grains) at Sonine order N: a* and c* of a4 from its first-order
+Chapman-Enskog problem (derivations/host_sonine.py), numpy only, vectorised over points.
+
+The N-1 x N-1 systems of derivations/host_sonine.py are assembled from the generated exact
+tables (``generated/host_tables_d3.py``: the linearised Enskog operator and the
+collisional-transfer rows as polynomials in q = (1 + alpha)/2) and the steady state of the
+generated host scenes, and solved for all points at once (``numpy.linalg.solve`` on stacked
+matrices).  Order 2 is Appendix A: ``a_2`` = a* (a5), ``c_2`` = c* (a6).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sonine_gen.generated import host_d3, host_dilute_d3, sonine_tables_d3
+from sonine_gen.generated import host_tables_d3 as tables
+
+#: highest host order: the size of the generated tables (derivations/host_sonine.N_HOST)
+MAX_HOST_ORDER = tables.GRAM.shape[1]
+
+
+def check_order(order, lo: int = 2) -> None:
+    """ValueError unless ``order`` is an integer in [lo, MAX_HOST_ORDER]."""
+    if not (isinstance(order, (int, np.integer)) and not isinstance(order, bool) and lo <= order <= MAX_HOST_ORDER):
+        raise ValueError(f"order must be an integer in [{lo}, {MAX_HOST_ORDER}], got {order!r}")
+
+
+def _qpoly(table: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """sum_p table[..., p] q^p for every point: shape q.shape + table.shape[:-1] (Horner)."""
+    out = np.zeros(q.shape + table.shape[:-1])
+    qq = q.reshape(q.shape + (1,) * (table.ndim - 1))
+    for p in range(table.shape[-1] - 1, -1, -1):
+        out = out * qq + table[..., p]
+    return out
+
+
+def operator(order: int, alpha, theta, gamma, chi):
+    """(G, F + chi Lhat/sqrt 2) of derivations/host_sonine.py on the modes k = 1..N-1, per point."""
+    n = order
+    q = 0.5 * (1.0 + np.asarray(alpha, dtype=float))
+    L = _qpoly(tables.COLLISION[1:n, 1:n], q)
+    G = np.diag(tables.GRAM[0, 1:n])
+    drift = 2.0 * sonine_tables_d3.FP_DRIFT[1:n, 1:n]  # a0 = m/2T = 1/2, m = 1 (higher_order)
+    diffusion = sonine_tables_d3.FP_DIFFUSION[1:n, 1:n]
+    ex = (...,) + (None, None)
+    F = np.asarray(gamma)[ex] * (drift + diffusion / np.asarray(theta)[ex])
+    return G, F + np.asarray(chi)[ex] * L / math.sqrt(2.0)
+
+
+def solve(order: int, *, alpha, theta, gamma, zeta, chi, n_sigma_d, phi_dlnchi, Phi):
+    """(a_vec, c_vec), each of shape (..., N-1): the reduced Sonine coefficients a^(k)*,
+    c^(k)* (k = 1..N-1) of A = fM T sum a^(k) L_k V and C likewise, at each point."""
+    n = order
+    G, K = operator(n, alpha, theta, gamma, chi)
+    ex = (...,) + (None, None)
+    q = 0.5 * (1.0 + np.asarray(alpha, dtype=float))
+    MA = K - (2.0 * np.asarray(gamma) / np.asarray(theta) + 0.5 * np.asarray(zeta))[ex] * G
+    src = np.asarray(chi) * np.asarray(n_sigma_d)
+    kT = _qpoly(tables.TRANSFER_T[1:n], q)
+    k1 = 0.5 * (1.0 - np.asarray(alpha, dtype=float))[..., None] * _qpoly(tables.TRANSFER_1[:n - 1], q)  # (1 - q) P
+    rhs_a = -src[..., None] * kT
+    rhs_a[..., 0] += tables.GRAM[0, 1]
+    a = np.linalg.solve(MA, rhs_a[..., None])[..., 0]
+    rhs_c = -((1.0 + 0.5 * np.asarray(phi_dlnchi)) * src)[..., None] * k1 + np.asarray(Phi)[..., None] * a * np.diag(G)
+    c = np.linalg.solve(K, rhs_c[..., None])[..., 0]
+    return a, c
+
+
+def _result(state: dict, order: int) -> dict:
+    a, c = solve(order, **state)
+    out = {"theta": state["theta"]}
+    for n in range(2, order + 1):
+        an, cn = (a, c) if n == order else solve(n, **state)
+        out[f"a_{n}"], out[f"c_{n}"] = an[..., 0], cn[..., 0]
+    out[f"a_vec_{order}"], out[f"c_vec_{order}"] = a, c
+    return out
+
+
+def host(alpha, phi, tex, order: int = 2) -> dict:
+    """The host at Sonine order ``order`` (2..MAX_HOST_ORDER) for the general d = 3 scene:
+    ``theta``, ``a_2 .. a_N`` and ``c_2 .. c_N`` (a* = nu T^2 a, c* = nu n T c of a4 at each
+    truncation order; ``a_2`` is a5, ``c_2`` a6), and ``a_vec_N``, ``c_vec_N`` of shape
+    (..., N-1): every Sonine coefficient at order N (A = fM T sum_k a^(k) L_k(x) V, so
+    ``a_vec_N[..., 0]`` is ``a_N``).  Inputs broadcast; ValueError names a bad one."""
+    check_order(order)
+    s = host_d3.evaluate(alpha=alpha, phi=phi, tex=tex)
+    state = {k: s[k] for k in ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")}
+    return _result({"alpha": np.broadcast_to(alpha, s["theta"].shape), **state}, order)
+
+
+def host_dilute(alpha, lam, order: int = 2) -> dict:
+    """As :func:`host` in the dilute limit (phi -> 0 at fixed lambda of 2.20): chi = 1, no
+    collisional transfer."""
+    check_order(order)
+    s = host_dilute_d3.evaluate(alpha=alpha, lam=lam)
+    zero = np.zeros_like(s["theta"])
+    state = {k: s[k] for k in ("theta", "gamma", "zeta", "Phi")}
+    state.update(chi=zero + 1.0, n_sigma_d=zero, phi_dlnchi=zero)
+    return _result({"alpha": np.broadcast_to(alpha, s["theta"].shape), **state}, order)
