@@ -20,7 +20,7 @@ units of nu = n sigma^(d-1) sqrt(2T/m), a^(l)* = nu T^2 a^(l), c^(l)* = nu n T c
     M^C c* = -(1 + phi dln chi/2) chi n sigma^d K^1 + Phi* G a*,   M^C = F + chi Lhat/sqrt(2),
 
 F = gamma* (D + F_diff/theta) the Fokker-Planck moments of the tracer's 3.7 at m0 = T0 = 1,
-G_kl = int fM L_k L_l V.V (diagonal), Lhat_kl = -int L_k V . (J[fM L_l V, fM] + J[fM, fM L_l V])
+G_kl = int fM L_k L_l V.V (diagonal, derivations/sonine_tables.gram), Lhat_kl = -int L_k V . (J[fM L_l V, fM] + J[fM, fM L_l V])
 and K^T_k, K^1_k = int L_k V . K[fM Q] with Q = x - d/2 and Q = 1 (unit densities, sigma = 1).
 Lhat and K are polynomials in q = (1 + alpha)/2, the kick of V1' (``moments.ExactPair``), so
 their exact coefficients are tables and the runtime evaluates every alpha from them.
@@ -86,18 +86,10 @@ def _over_one_minus_q(c: list) -> list:
     return p[:-1] + [0]
 
 
-def gram(n: int = N_HOST, dim: int = 3) -> list:
-    """G_kk = int fM L_k(x)^2 V^2 per unit n (m = T = 1); G is diagonal."""
-    from sonine_gen.engine.moments import sonine
-
-    return [maxwell_moment(sonine(k, v2 / 2) ** 2 * v2, sp.Rational(1, 2)).subs(d_sym, dim) for k in range(n)]
-
-
 def tables(dim: int = 3) -> dict:
     """The named tables of ``generated/host_tables_d<dim>.py``."""
     kT, k1 = transfer_table(N_HOST, dim)
-    return {"COLLISION": collision_table(N_HOST, dim), "TRANSFER_T": kT, "TRANSFER_1": k1,
-            "GRAM": [gram(N_HOST, dim)]}
+    return {"COLLISION": collision_table(N_HOST, dim), "TRANSFER_T": kT, "TRANSFER_1": k1}
 
 
 def second_sonine(dim=None) -> dict[str, sp.Expr]:
@@ -139,6 +131,6 @@ DOC = """Exact tables of the host's N-th Sonine problem, d = 3 (derivations/host
 (J[fM L_l V, fM] + J[fM, fM L_l V]) (unit density, m = T = sigma = 1); ``TRANSFER_T[k, p]``,
 ``TRANSFER_1[k, p]``: the collisional-transfer rows int L_k V . K[fM Q], Q = x - 3/2 and
 Q = 1 (the latter for k = 1..N-1 only and divided by 1 - q, the factor it has there:
-K^1_k = (1 - q) sum_p TRANSFER_1[k - 1, p] q^p); ``GRAM[0, k]`` = int fM L_k^2 V^2.  Every entry is the exact value (at 60 digits, so
+K^1_k = (1 - q) sum_p TRANSFER_1[k - 1, p] q^p); the Gram matrix is ``sonine_tables_d3.GRAM``.  Every entry is the exact value (at 60 digits, so
 that the cancelling sums of high order stay exact) rounded once to float64; the leading
 blocks are the tables of lower order."""

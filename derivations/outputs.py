@@ -35,6 +35,9 @@ BASE = {
     "relax_ratio": "C/A, relaxation rate of tau0 over that of theta; D^T*, D*, Lambda have a pole at 1 "
                    "(docs/resonance.md)",
     "Phi": "Phi, the coupling of D* to D^T* (b21)",
+    "Delta_theta0": "Delta_theta0 = d tau0/d theta, the tracer's temperature ratio response (d4)",
+    "phi_Delta_phi0": "phi Delta_phi0 = phi d tau0/d phi at fixed theta (d5)",
+    "phi_dmu0": "phi d(mu0/T)/dphi, density derivative of the tracer's chemical potential (5.3)",
     "phi_dlnchi": "phi dln chi/dphi, density derivative of the grains' contact value (5.1)",
     "n_sigma_d": "n sigma^d = 6 phi/pi, reduced density of the grains (2.9)",
     "nu_kappa": "nu_kappa*, reduced collision frequency of the grains' heat flux (a7)",

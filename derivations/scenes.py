@@ -71,12 +71,20 @@ def segregation_scene() -> Scene:
                  outputs.docs(SEGREGATION_KEYS), g.rewrites)
 
 
-STATE_KEYS = ["chi", "chi0", "R", "R0", "theta", "tau0", "gamma", "gamma0", "relax_A", "relax_C"]
+STATE_KEYS = ["chi", "chi0", "R", "R0", "theta", "tau0", "gamma", "gamma0", "relax_A", "relax_C",
+              "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0", "pstar", "xi"]
+#: the state of the dilute scene that the N-th order runtime needs (chi0 = R0/R = 1 there)
+STATE_DILUTE_KEYS = ["theta", "tau0", "gamma", "gamma0", "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0",
+                     "phi_dmu0", "pstar", "xi"]
 
 STATE_DOC = """Steady state and closures of the general d = 3 suspension, for the fast paths beside the
-Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*) and the DSMC (contact
-values, drags R, R0 and the relaxation rates A, C that size its runs).  Same inputs and
-values as tracer_d3; everything else is pruned."""
+Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*, and for D^T*, D* the
+derivatives of tau0, p*, xi, phi d(mu0/T)/dphi and Phi) and the DSMC (contact values, drags
+R, R0 and the relaxation rates A, C that size its runs).  Same inputs and values as
+tracer_d3; everything else is pruned."""
+
+STATE_DILUTE_DOC = """Steady state of the dilute d = 3 scene for the N-th Sonine runtime (evaluate_dilute(order=N)):
+chi0 = 1 and R0/R = 1 there.  Same inputs and values as tracer_dilute_d3."""
 
 
 @lru_cache(maxsize=None)
@@ -119,6 +127,14 @@ def host_scene() -> Scene:
 def host_dilute_scene() -> Scene:
     """The dilute scene cut to the host."""
     return _host(dilute_scene(), "host_dilute_d3", HOST_DILUTE_DOC, HOST_DILUTE_KEYS, ["alpha", "lam"], {})
+
+
+@lru_cache(maxsize=None)
+def state_dilute_scene() -> Scene:
+    g = dilute_scene()
+    outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_DILUTE_KEYS}
+    return Scene("state_dilute_d3", STATE_DILUTE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_DILUTE_KEYS),
+                 g.rewrites)
 
 
 SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3
@@ -257,6 +273,7 @@ SCENES = [
     ("tracer_dry_d3", dry_scene, r"Dry granular mixture (no gas phase): homogeneous cooling state, first Sonine"),
     ("segregation_d3", segregation_scene, r"Segregation: first-Sonine $\Lambda$ of the general scene only"),
     ("state_d3", state_scene, r"Steady state and closures of the general scene (runtime, DSMC)"),
+    ("state_dilute_d3", state_dilute_scene, r"Steady state of the dilute scene (runtime)"),
     ("host_d3", host_scene, r"The grains alone: steady state and second-Sonine $a^*$, $c^*$ (host at order $N$)"),
     ("host_dilute_d3", host_dilute_scene, r"The grains alone, dilute: steady state and $a^*$, $c^*$"),
 ]

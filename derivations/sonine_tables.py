@@ -47,15 +47,23 @@ def fokker_planck_unit(n: int = N_MAX, dim: int = 3) -> tuple[list[list[sp.Expr]
     return D, F
 
 
+def gram(n: int = N_MAX, dim: int = 3) -> list:
+    """G_kk = int fM L_k(x)^2 V^2 per unit density at m = T = 1 (x = V^2/2); the Sonine basis
+    is orthogonal, so G is diagonal (at m0, T0: G(m0/T0) = (T0/m0) G)."""
+    return [maxwell_moment(sonine(k, v2 / 2) ** 2 * v2, sp.Rational(1, 2)).subs(d_sym, dim) for k in range(n)]
+
+
 def tables(dim: int = 3) -> dict[str, list[list[sp.Expr]]]:
     """The named tables of ``generated/sonine_tables_d<dim>.py``."""
     D, F = fokker_planck_unit(N_MAX, dim)
-    return {"LAGUERRE": laguerre_coefficients(N_MAX, dim), "FP_DRIFT": D, "FP_DIFFUSION": F}
+    return {"LAGUERRE": laguerre_coefficients(N_MAX, dim), "FP_DRIFT": D, "FP_DIFFUSION": F,
+            "GRAM": [gram(N_MAX, dim)]}
 
 
 DOC = """Exact tables of the N-th Sonine approximation, d = 3 (derivations/sonine_tables.py).
 
 ``LAGUERRE[k, j]``: coefficient of x^j in L_k^(3/2)(x); ``FP_DRIFT``, ``FP_DIFFUSION``: the
-Fokker-Planck moments of 3.7 at a0 = m0 = 1 (D(a0) = FP_DRIFT/a0, F(m0) = FP_DIFFUSION/m0).
+Fokker-Planck moments of 3.7 at a0 = m0 = 1 (D(a0) = FP_DRIFT/a0, F(m0) = FP_DIFFUSION/m0);
+``GRAM[0, k]`` = int fM L_k^2 V^2 at m = T = 1 (times T0/m0 for the tracer).
 Every entry is the exact value rounded to the nearest float64; the leading n x n block is
 the table of order n."""

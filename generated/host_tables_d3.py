@@ -10,7 +10,7 @@
 (J[fM L_l V, fM] + J[fM, fM L_l V]) (unit density, m = T = sigma = 1); ``TRANSFER_T[k, p]``,
 ``TRANSFER_1[k, p]``: the collisional-transfer rows int L_k V . K[fM Q], Q = x - 3/2 and
 Q = 1 (the latter for k = 1..N-1 only and divided by 1 - q, the factor it has there:
-K^1_k = (1 - q) sum_p TRANSFER_1[k - 1, p] q^p); ``GRAM[0, k]`` = int fM L_k^2 V^2.  Every entry is the exact value (at 60 digits, so
+K^1_k = (1 - q) sum_p TRANSFER_1[k - 1, p] q^p); the Gram matrix is ``sonine_tables_d3.GRAM``.  Every entry is the exact value (at 60 digits, so
 that the cancelling sums of high order stay exact) rounded once to float64; the leading
 blocks are the tables of lower order.
 """
@@ -51,8 +51,3 @@ TRANSFER_1 = numpy.array([
     [0.0, -2.8156052927672646e-57, -1.7284117162169852e-56, -2.1887734575161583e-56, -3.504092718370939e-56, -4.819411979225719e-56, -4.819411979225719e-56, -2527.01859073129, 20216.14872585032, -68229.50194974482, 126350.9295365645, -138986.02249022096, 90972.66926632644, -32851.24167950677, 5054.03718146258, 5.174362527358205e-55, 5.174362527358205e-55, 0.0],
 ])
 TRANSFER_1.flags.writeable = False
-
-GRAM = numpy.array([
-    [3.0, 7.5, 13.125, 19.6875, 27.0703125, 35.19140625, 43.9892578125, 53.41552734375],
-])
-GRAM.flags.writeable = False

@@ -7,7 +7,8 @@
 """Exact tables of the N-th Sonine approximation, d = 3 (derivations/sonine_tables.py).
 
 ``LAGUERRE[k, j]``: coefficient of x^j in L_k^(3/2)(x); ``FP_DRIFT``, ``FP_DIFFUSION``: the
-Fokker-Planck moments of 3.7 at a0 = m0 = 1 (D(a0) = FP_DRIFT/a0, F(m0) = FP_DIFFUSION/m0).
+Fokker-Planck moments of 3.7 at a0 = m0 = 1 (D(a0) = FP_DRIFT/a0, F(m0) = FP_DIFFUSION/m0);
+``GRAM[0, k]`` = int fM L_k^2 V^2 at m = T = 1 (times T0/m0 for the tracer).
 Every entry is the exact value rounded to the nearest float64; the leading n x n block is
 the table of order n.
 """
@@ -61,3 +62,8 @@ FP_DIFFUSION = numpy.array([
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2127.579402923584, 0.0],
 ])
 FP_DIFFUSION.flags.writeable = False
+
+GRAM = numpy.array([
+    [3.0, 7.5, 13.125, 19.6875, 27.0703125, 35.19140625, 43.9892578125, 53.41552734375, 63.430938720703125, 74.00276184082031, 85.10317611694336, 96.70815467834473],
+])
+GRAM.flags.writeable = False

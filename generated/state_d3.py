@@ -5,9 +5,10 @@
 # ----------------------------------------------------------------------------
 
 """Steady state and closures of the general d = 3 suspension, for the fast paths beside the
-Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*) and the DSMC (contact
-values, drags R, R0 and the relaxation rates A, C that size its runs).  Same inputs and
-values as tracer_d3; everything else is pruned.
+Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*, and for D^T*, D* the
+derivatives of tau0, p*, xi, phi d(mu0/T)/dphi and Phi) and the DSMC (contact values, drags
+R, R0 and the relaxation rates A, C that size its runs).  Same inputs and values as
+tracer_d3; everything else is pruned.
 
 Inputs (``PARAMS``: name -> (low, high, doc); ``INTERVALS``: which ends are admitted):
 
@@ -30,6 +31,13 @@ Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays
 * ``gamma0``: gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)
 * ``relax_A``: A, linear relaxation rate of theta at the steady state, per nu (docs/resonance.md)
 * ``relax_C``: C, linear relaxation rate of tau0 at the steady state, per nu (docs/resonance.md)
+* ``zeta``: zeta*, reduced cooling rate of the grains (2.17)
+* ``Phi``: Phi, the coupling of D* to D^T* (b21)
+* ``Delta_theta0``: Delta_theta0 = d tau0/d theta, the tracer's temperature ratio response (d4)
+* ``phi_Delta_phi0``: phi Delta_phi0 = phi d tau0/d phi at fixed theta (d5)
+* ``phi_dmu0``: phi d(mu0/T)/dphi, density derivative of the tracer's chemical potential (5.3)
+* ``pstar``: p*, reduced pressure (3.15)
+* ``xi``: xi = p* + phi dp*/dphi (Sec. VIII)
 """
 
 import numpy
@@ -37,7 +45,7 @@ import numpy
 from ._runtime import _chunked, _monotone_newton, _prepare  # noqa: F401
 
 SCENE = 'state_d3'
-OPERATION_COUNT = 325  # SymPy count_ops of the emitted steps
+OPERATION_COUNT = 647  # SymPy count_ops of the emitted steps
 
 #: input name -> (low, high, meaning)
 PARAMS = {
@@ -62,6 +70,13 @@ OUTPUTS = {
     'gamma0': 'gamma0* = lambda0 theta^(-1/2), reduced drag of the tracer (3.10b)',
     'relax_A': 'A, linear relaxation rate of theta at the steady state, per nu (docs/resonance.md)',
     'relax_C': 'C, linear relaxation rate of tau0 at the steady state, per nu (docs/resonance.md)',
+    'zeta': 'zeta*, reduced cooling rate of the grains (2.17)',
+    'Phi': 'Phi, the coupling of D* to D^T* (b21)',
+    'Delta_theta0': "Delta_theta0 = d tau0/d theta, the tracer's temperature ratio response (d4)",
+    'phi_Delta_phi0': 'phi Delta_phi0 = phi d tau0/d phi at fixed theta (d5)',
+    'phi_dmu0': "phi d(mu0/T)/dphi, density derivative of the tracer's chemical potential (5.3)",
+    'pstar': 'p*, reduced pressure (3.15)',
+    'xi': 'xi = p* + phi dp*/dphi (Sec. VIII)',
 }
 OUTPUT_KEYS = tuple(OUTPUTS)
 
@@ -82,24 +97,61 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c0_0 = (mu + 1)**(-1.0)
     M = _c0_0
     M0 = _c0_0*mu
-    _c0_1 = 1 - phi
-    _c0_2 = (_c0_1*_c0_1*_c0_1)
-    _c0_3 = _c0_2**(-1.0)
-    chi = _c0_3*(1 - 1/2*phi)  # 5.1
-    _c0_4 = _c0_1**(-1.0)
-    _c0_5 = omega + 1
-    _c0_6 = phi**2
-    chi0 = 2*_c0_3*_c0_6*omega**2/_c0_5**2 + _c0_4 + 3*omega*phi/(_c0_1**2*_c0_5)  # 5.2
-    R = _c0_2*((3/2)*numpy.sqrt(phi) + 1) + 10*_c0_4*phi  # 2.10
-    R0 = R + (R - 1)*(omega - 1)*(omega*(-1137/125*_c0_6 + (5669/500)*(phi*phi*phi) + (133/50)*phi) + 1)  # 2.21
-    _c0_7 = numpy.sqrt(2)
-    lambda_ = (1/12)*numpy.pi*R*_c0_7/(phi*numpy.sqrt(tex))  # 2.20
-    lambda0 = R0*lambda_*omega/(R*mu)  # 3.10b
-    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_7*chi*(1 - alpha)*(alpha + 1)  # 2.17
+    _c0_1 = (1/2)*phi
+    _c0_2 = 1 - _c0_1
+    _c0_3 = 1 - phi
+    _c0_4 = (_c0_3*_c0_3*_c0_3)
+    _c0_5 = _c0_4**(-1.0)
+    _c0_6 = _c0_2*_c0_5
+    chi = _c0_6  # 5.1
+    _c0_7 = _c0_3**(-1.0)
+    _c0_8 = _c0_3**2
+    _c0_9 = _c0_8**(-1.0)
+    _c0_10 = _c0_9*phi
+    _c0_11 = omega + 1
+    _c0_12 = _c0_11**(-1.0)
+    _c0_13 = 3*omega
+    _c0_14 = _c0_12*_c0_13
+    _c0_15 = phi**2
+    _c0_16 = omega**2
+    _c0_17 = _c0_16/_c0_11**2
+    _c0_18 = _c0_15*_c0_17
+    chi0 = _c0_10*_c0_14 + 2*_c0_18*_c0_5 + _c0_7  # 5.2
+    _c0_19 = 10*_c0_7
+    _c0_20 = numpy.sqrt(phi)
+    _c0_21 = (3/2)*_c0_20 + 1
+    R = _c0_19*phi + _c0_21*_c0_4  # 2.10
+    phi_dR = phi*(10*_c0_10 + _c0_19 - 3*_c0_21*_c0_8 + (3/4)*_c0_4/_c0_20)
+    _c0_22 = R - 1
+    _c0_23 = omega - 1
+    _c0_24 = _c0_23*(omega*(-1137/125*_c0_15 + (5669/500)*(phi*phi*phi) + (133/50)*phi) + 1)
+    R0 = R + _c0_22*_c0_24  # 2.21
+    phi_dR0 = _c0_22*_c0_23*omega*phi*((17007/500)*_c0_15 - 2274/125*phi + 133/50) + phi_dR*(_c0_24 + 1)
+    phi_dlnchi = -_c0_1/_c0_2 + 3*_c0_7*phi
+    _c0_25 = 6*phi
+    _c0_26 = _c0_5*phi
+    _c0_27 = (1/(_c0_3*_c0_3*_c0_3*_c0_3))
+    phi_dlnchi0 = phi*(_c0_12*_c0_25*_c0_5*omega + _c0_14*_c0_9 + 4*_c0_17*_c0_26 + 6*_c0_18*_c0_27 + _c0_9)/chi0
+    _c0_28 = alpha + 1
+    _c0_29 = 2*_c0_28*_c0_6
+    _c0_30 = _c0_29*phi + 1
+    pstar = _c0_30  # 3.15
+    dpstar = _c0_30 + phi*(_c0_2*_c0_25*_c0_27*_c0_28 - _c0_26*_c0_28 + _c0_29)
+    _c0_31 = 2 - phi
+    _c0_32 = 3*_c0_15 - _c0_25 + 1
+    phi_dmu0 = phi*(_c0_10*_c0_13 + 3*_c0_16*(-_c0_10 + 2*_c0_31*_c0_5*phi + _c0_31*_c0_9 - _c0_7) + 3*_c0_7*omega + _c0_7 - (omega*omega*omega)*(_c0_26*(_c0_25 - 6) + 3*_c0_27*_c0_32*phi + _c0_32*_c0_5 - 2*_c0_7))  # 5.3
+    _c0_33 = numpy.sqrt(2)
+    lambda_ = (1/12)*numpy.pi*R*_c0_33/(phi*numpy.sqrt(tex))  # 2.20
+    _c0_34 = R**(-1.0)
+    lambda0 = R0*_c0_34*lambda_*omega/mu  # 3.10b
+    phi_dlnR = _c0_34*phi_dR
+    phi_dlnlam = _c0_34*phi_dR - 1
+    phi_dlnlam0 = -1 + phi_dR0/R0
+    zeta = (2/3)*numpy.sqrt(numpy.pi)*_c0_28*_c0_33*chi*(1 - alpha)  # 2.17
     eps = (1/2)*zeta/lambda_  # 2.20.1
-    _c0_8 = numpy.sqrt(3)
-    z_theta = (3/2)*_c0_8*eps
-    v_theta_guess = (2/3)*_c0_8*(numpy.cos((1/3)*numpy.arccos(numpy.minimum(1, z_theta))) + numpy.cosh((1/3)*numpy.arccosh(numpy.maximum(1, z_theta))) - 1)
+    _c0_35 = numpy.sqrt(3)
+    z_theta = (3/2)*_c0_35*eps
+    v_theta_guess = (2/3)*_c0_35*(numpy.cos((1/3)*numpy.arccos(numpy.minimum(1, z_theta))) + numpy.cosh((1/3)*numpy.arccosh(numpy.maximum(1, z_theta))) - 1)
     _h0_0 = -eps
     # u_theta: root of its residual (2.18); theta = (1+u)^-2 solves 2.18
     def _residual_u_theta(u_theta):
@@ -152,8 +204,25 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
     _c2_5 = numpy.sqrt(numpy.pi)*chi0/numpy.sqrt(beta)
     zeta0 = (4/3)*M*_c2_3*numpy.sqrt(_c2_4)*_c2_5*s0*((1/2)*omega + 1/2)**2  # 2.25
     beta_dzeta0 = -1/6*_c2_5*(omega + 1)**2*(s0 - 2)*(2*beta*s0 - 4*beta - s0)/(_c2_4*numpy.sqrt(_c2_4))
+    _c2_6 = (theta*theta*theta)
+    _c2_7 = tau0*theta
+    _c2_8 = (theta*theta*theta*theta*theta)
+    _c2_9 = (theta*theta*theta*theta*theta*numpy.sqrt(theta))
+    _c2_10 = 2*lambda0
+    _c2_11 = (theta*theta*theta*theta)
+    Delta_theta0 = -_c2_6*(_c2_7*lambda0 - _c2_7*lambda_ - 3*lambda0 + 3*lambda_*tau0)/(-_c2_10*_c2_8 + 3*_c2_11*lambda_ - _c2_8*lambda_ + _c2_9*beta_dzeta0 - _c2_9*zeta0)  # d4
     relax_A = lambda_*(theta - 3)/(theta*numpy.sqrt(theta))
-    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - 2*lambda0)
+    relax_C = _c2_1*(_c2_0*beta_dzeta0 - _c2_0*zeta0 - _c2_10)
+    _c2_12 = (theta*theta*theta*numpy.sqrt(theta))
+    _c2_13 = _c2_12*zeta0
+    _c2_14 = _c2_10*_c2_6
+    _c2_15 = theta**2
+    _c2_16 = phi_dlnchi*zeta
+    _c2_17 = 2*lambda_*phi_dlnlam
+    _c2_18 = Delta_theta0*_c2_17
+    _c2_19 = _c2_17*tau0
+    phi_Delta_phi0 = -(Delta_theta0*_c2_16*(theta*theta*theta*theta*numpy.sqrt(theta)) + _c2_10*_c2_15*phi_dlnlam0 + _c2_11*_c2_18 + _c2_12*_c2_16*tau0 - _c2_13*phi_dlnchi0*tau0 - _c2_14*phi_dlnlam0*tau0 - _c2_15*_c2_19 - _c2_18*_c2_6 + _c2_19*_c2_6)/(_c2_12*beta_dzeta0 - _c2_13 - _c2_14)  # d5
+    Phi_n = zeta*(-phi_dlnR + phi_dlnchi + 1)
     return {
         'chi': chi,
         'chi0': chi0,
@@ -165,4 +234,11 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
         'gamma0': gamma0,
         'relax_A': relax_A,
         'relax_C': relax_C,
+        'zeta': zeta,
+        'Phi': Phi_n,
+        'Delta_theta0': Delta_theta0,
+        'phi_Delta_phi0': phi_Delta_phi0,
+        'phi_dmu0': phi_dmu0,
+        'pstar': pstar,
+        'xi': dpstar,
     }

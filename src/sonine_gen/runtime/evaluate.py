@@ -1,20 +1,21 @@
 """``evaluate`` at every Sonine order and the other scenes' entry points (numpy only).
 
-Orders 1 and 2 are the generated modules; order N > 2 adds the N-th Sonine D0* and D_U* of
-:mod:`sonine_gen.runtime.higher_order`, at the steady state and contact value chi0 of the
-generated ``state_d3`` scene (never the validation's reference).
+Orders 1 and 2 are the generated modules; order N > 2 adds the N-th Sonine D0*, D_U*, D^T*,
+D* and Lambda of :mod:`sonine_gen.runtime.higher_order`, at the steady state of the
+generated ``state_d3`` (``state_dilute_d3``) scene and with the host at the same order
+(:mod:`sonine_gen.runtime.host`), never the validation's reference.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from sonine_gen.generated import sonine_tables_d3, state_d3
+from sonine_gen.generated import host_d3, host_dilute_d3, sonine_tables_d3, state_d3, state_dilute_d3
 from sonine_gen.generated import tracer_d2 as _disks
 from sonine_gen.generated import tracer_d3 as _general
 from sonine_gen.generated import tracer_dilute_d3 as _dilute
 from sonine_gen.generated import tracer_dry_d3 as _dry
-from sonine_gen.runtime import higher_order
+from sonine_gen.runtime import higher_order, host
 
 OUTPUT_KEYS = _general.OUTPUT_KEYS
 #: highest Sonine order of ``evaluate(order=N)``: the size of the generated exact tables
@@ -39,10 +40,10 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
     is 1; :func:`validity` gives the masks, :func:`mask_affected` NaNs them out
     (docs/resonance.md).  ``Lambda_k + g* Lambda_g_k`` is the segregation factor 8.3.
 
-    ``order`` = N > 2 adds ``D0_3 .. D0_N`` and ``DU_3 .. DU_N``, the higher Sonine
-    approximations of :mod:`sonine_gen.runtime.higher_order` (quadrature of the matrix
-    elements, per point; D^T and D stop at N = 2 because the host's distribution is known
-    only to second Sonine order).  ``order`` = 1 drops the second-Sonine keys.
+    ``order`` = N > 2 adds ``D0_3 .. D0_N``, ``DU_3 .. DU_N`` and, up to the host's highest
+    order ``host.MAX_HOST_ORDER``, ``DT_n``, ``D_n``, ``Lambda_n``, ``Lambda_g_n``: the n-th
+    Sonine approximations of :mod:`sonine_gen.runtime.higher_order` with the host at order n
+    (quadrature of the matrix elements, per point).  ``order`` = 1 drops the second-Sonine keys.
     """
     _check_order(order)
     out = _general.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex)
@@ -51,21 +52,50 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
     if order < 2:
         return {k: v for k, v in out.items() if not k.endswith("_2")}
     state = state_d3.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex)
+    hs = host_d3.evaluate(alpha=alpha, phi=phi, tex=tex)
+    inputs = dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+    return _higher_orders(order, out, inputs, state, hs)
+
+
+def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict) -> dict:
+    """``out`` with the orders 3..``order`` (see :func:`evaluate`): the host vectors for all
+    points at once, then the tracer's systems per point."""
     shape = out["tau0"].shape
-    inputs = {k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in
-              dict(mu=mu, omega=omega, alpha0=alpha0).items()}
-    extra = np.zeros((order - 2,) + shape)
+    full = {k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in inputs.items()}
+    host_state = {k: np.broadcast_to(hs[k], shape) if k in hs else np.zeros(shape)
+                  for k in ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")}
+    if "chi" not in hs:  # dilute: chi = 1, no collisional transfer
+        host_state["chi"] = np.ones(shape)
+    n_host = min(order, host.MAX_HOST_ORDER)
+    vectors = {n: host.solve(n, alpha=full["alpha"], **host_state) for n in range(2, n_host + 1)}
+    keys = ("tau0", "theta", "gamma", "gamma0", "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0",
+            "pstar", "xi")
+    res = {k: np.zeros((order,) + shape) for k in ("D0", "DT", "D")}
     for idx in np.ndindex(shape):
-        p = {k: float(a[idx]) for k, a in inputs.items()}
-        vals = higher_order.d0_orders(order, **p, **{k: float(state[k][idx]) for k in ("tau0", "theta", "gamma0", "chi0")})
-        extra[(slice(None),) + idx] = vals[2:]
+        p = {k: float(full[k][idx]) for k in ("mu", "omega", "alpha0", "phi")}
+        st = {k: float(state[k][idx]) for k in keys}
+        st["chi0"] = float(state["chi0"][idx]) if "chi0" in state else 1.0
+        hv = {n: (a[idx], c[idx]) for n, (a, c) in vectors.items()}
+        r = higher_order.transport_orders(order, hv, **p, **st)
+        for k in res:
+            res[k][(slice(0, len(r[k])),) + idx] = r[k]
     # D_U*[N] = (gamma0* - gamma*)/tau0 D0*[N] at every order (higher_order's docstring); the
     # ratio from the first order, whose gamma0* - gamma* the model forms without cancellation
     ratio = out["DU_1"] / out["D0_1"]
     for n in range(3, order + 1):
-        out[f"D0_{n}"] = extra[n - 3]
-        out[f"DU_{n}"] = ratio * extra[n - 3]
+        out[f"D0_{n}"] = res["D0"][n - 1]
+        out[f"DU_{n}"] = ratio * res["D0"][n - 1]
+    for n in range(3, n_host + 1):
+        out[f"DT_{n}"], out[f"D_{n}"] = res["DT"][n - 1], res["D"][n - 1]
+        out[f"Lambda_{n}"], out[f"Lambda_g_{n}"] = segregation_factors(
+            out[f"DT_{n}"], out[f"D0_{n}"], out[f"D_{n}"], out["pstar"], out["xi"])
     return out
+
+
+def segregation_factors(DT, D0, D, pstar, xi):
+    """(Lambda_k, Lambda_g_k) of 8.3 from the k-th Sonine D^T*, D0*, D*:
+    Lambda = [xi D^T* - (D0* + D*) p*]/(xi D0*) + g* [-(D0* + D*)/(xi D0*)]."""
+    return (xi * DT - (D0 + D) * pstar) / (xi * D0), -(D0 + D) / (xi * D0)
 
 
 def describe(key: str) -> str:
@@ -78,9 +108,18 @@ def describe(key: str) -> str:
     return second.replace(", 2nd Sonine", f", Sonine order {n}") if n.isdigit() and second else ""
 
 
-def evaluate_dilute(mu, omega, alpha, alpha0, lam):
-    """All outputs of the dilute scene (phi -> 0 at fixed lambda of 2.20); same keys."""
-    return _dilute.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, lam=lam)
+def evaluate_dilute(mu, omega, alpha, alpha0, lam, order=2):
+    """All outputs of the dilute scene (phi -> 0 at fixed lambda of 2.20); same keys, and
+    ``order`` as in :func:`evaluate`."""
+    _check_order(order)
+    out = _dilute.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, lam=lam)
+    if order == 2:
+        return out
+    if order < 2:
+        return {k: v for k, v in out.items() if not k.endswith("_2")}
+    state = state_dilute_d3.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, lam=lam)
+    hs = host_dilute_d3.evaluate(alpha=alpha, lam=lam)
+    return _higher_orders(order, out, dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=0.0), state, hs)
 
 
 def evaluate_disks(mu, omega, alpha, alpha0, phi, lam, lam0):

@@ -18,7 +18,7 @@ from sonine_gen.generated import host_d3, host_dilute_d3, sonine_tables_d3
 from sonine_gen.generated import host_tables_d3 as tables
 
 #: highest host order: the size of the generated tables (derivations/host_sonine.N_HOST)
-MAX_HOST_ORDER = tables.GRAM.shape[1]
+MAX_HOST_ORDER = tables.COLLISION.shape[0]
 
 
 def check_order(order, lo: int = 2) -> None:
@@ -41,7 +41,7 @@ def operator(order: int, alpha, theta, gamma, chi):
     n = order
     q = 0.5 * (1.0 + np.asarray(alpha, dtype=float))
     L = _qpoly(tables.COLLISION[1:n, 1:n], q)
-    G = np.diag(tables.GRAM[0, 1:n])
+    G = np.diag(sonine_tables_d3.GRAM[0, 1:n])
     drift = 2.0 * sonine_tables_d3.FP_DRIFT[1:n, 1:n]  # a0 = m/2T = 1/2, m = 1 (higher_order)
     diffusion = sonine_tables_d3.FP_DIFFUSION[1:n, 1:n]
     ex = (...,) + (None, None)
@@ -61,7 +61,7 @@ def solve(order: int, *, alpha, theta, gamma, zeta, chi, n_sigma_d, phi_dlnchi, 
     kT = _qpoly(tables.TRANSFER_T[1:n], q)
     k1 = 0.5 * (1.0 - np.asarray(alpha, dtype=float))[..., None] * _qpoly(tables.TRANSFER_1[:n - 1], q)  # (1 - q) P
     rhs_a = -src[..., None] * kT
-    rhs_a[..., 0] += tables.GRAM[0, 1]
+    rhs_a[..., 0] += sonine_tables_d3.GRAM[0, 1]
     a = np.linalg.solve(MA, rhs_a[..., None])[..., 0]
     rhs_c = -((1.0 + 0.5 * np.asarray(phi_dlnchi)) * src)[..., None] * k1 + np.asarray(Phi)[..., None] * a * np.diag(G)
     c = np.linalg.solve(K, rhs_c[..., None])[..., 0]

@@ -7,7 +7,8 @@ from __future__ import annotations
 import mpmath as mp
 import sympy as sp
 
-from sonine_gen.engine.moments import d as d_sym, laguerre_collision_matrix, maxwell_moment, sonine, v2
+from sonine_gen.engine.moments import (
+    d as d_sym, laguerre_collision_matrix, laguerre_transfer_rows, maxwell_moment, sonine, v2)
 
 
 def fokker_planck_mp(N: int, a0, m0, dps: int = 40):
@@ -45,3 +46,51 @@ def d0_orders_mp(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, dps: i
             x = mp.lu_solve(R[:n, :n], mp.matrix([1] + [0] * (n - 1)))
             out.append(mp.mpf(tau0) * 3 * mp.mpf(tau0) / mp.mpf(mu) * x[0])
         return out
+
+
+def _mp_solve(A, b):
+    """numpy object arrays of mpf -> solution of A x = b (mpmath LU)."""
+    import numpy as np
+
+    x = mp.lu_solve(mp.matrix(A.tolist()), mp.matrix(list(b)))
+    return np.array([x[i] for i in range(len(b))], dtype=object)
+
+
+def transport_orders_mp(N: int, host_state: dict, *, mu, omega, alpha, alpha0, tau0, theta, gamma, gamma0, zeta,
+                        chi0, Phi, Delta_theta0, phi_Delta_phi0, phi_dmu0, pstar, xi, phi, dps: int = 40) -> dict:
+    """40-digit reference of :func:`sonine_gen.runtime.higher_order.transport_orders` with the
+    host at the same order: every matrix element from the exact engine (tracer and host
+    perturbed, the transfer rows), the Fokker-Planck moments direct, the host vectors of
+    :func:`sonine_gen.validation.host_mp.host_orders_mp` (``host_state``: its inputs), the
+    same assembly (``transport_from_moments``) on mpmath numbers.  Inputs are taken as exact
+    binary values of the floats (or rationals)."""
+    import numpy as np
+
+    from sonine_gen.runtime.higher_order import transport_from_moments
+    from sonine_gen.validation.host_mp import _gram, host_orders_mp
+
+    q = {k: sp.Rational(v) for k, v in dict(mu=mu, tau0=tau0, alpha0=alpha0).items()}
+    with mp.workdps(dps):
+        f = {k: mp.mpf(sp.Rational(v).p) / sp.Rational(v).q for k, v in dict(
+            mu=mu, omega=omega, tau0=tau0, theta=theta, gamma=gamma, gamma0=gamma0, zeta=zeta, chi0=chi0, Phi=Phi,
+            Delta_theta0=Delta_theta0, phi_Delta_phi0=phi_Delta_phi0, phi_dmu0=phi_dmu0, pstar=pstar, xi=xi,
+            phi=phi).items()}
+
+        def arr(m):
+            return np.array(m.tolist(), dtype=object)
+
+        J = arr(laguerre_collision_matrix(N, q["mu"], q["tau0"], q["alpha0"], dps=dps))
+        mom = {"J": J, "Jh": arr(laguerre_collision_matrix(N, q["mu"], q["tau0"], q["alpha0"], dps=dps,
+                                                            perturbed="host")),
+               "KT": arr(laguerre_transfer_rows(N, q["mu"], q["tau0"], q["alpha0"], [sp.Rational(-3, 2), 1],
+                                                dps=dps))[:, 0],
+               "K1": arr(laguerre_transfer_rows(N, q["mu"], q["tau0"], q["alpha0"], [1], dps=dps))[:, 0]}
+        D, F = fokker_planck_mp(N, q["mu"] / (2 * q["tau0"]), q["mu"], dps)
+        sbar = (1 + f["omega"]) / 2
+        R = f["gamma0"] * (arr(D) + arr(F) / f["theta"]) - f["chi0"] * sbar**2 * J / mp.sqrt(2)
+        G0 = np.array([f["tau0"] / f["mu"] * _gram(k) for k in range(N)], dtype=object)
+        hv = {}
+        for n in range(2, N + 1):
+            a, c = host_orders_mp(n, alpha=alpha, dps=dps, **host_state)
+            hv[n] = (np.array(a, dtype=object), np.array(c, dtype=object))
+        return transport_from_moments(mom, R, G0, hv, f, solve=_mp_solve, sqrt2=mp.sqrt(2), six_over_pi=6 / mp.pi)
