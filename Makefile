@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence limits tex resonance figures dsmc dsmc-relaxation reliability clean-venv
+.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability clean-venv
 
 all: generated
 
@@ -59,6 +59,10 @@ limits: generated
 # N-th Sonine convergence table and chart (docs/convergence.md), about 2 minutes
 convergence: generated
 	$(PY) -m reports.convergence
+
+# D^T*, D*, Lambda at Sonine orders 1..8, tracer and host orders separately -> docs/transport_orders.md (~2 min)
+transport-orders: generated
+	$(PY) -m reports.transport_orders
 
 # formula sheet: generated/formulas.tex (committed) -> generated/formulas.pdf (not committed)
 tex: generated

@@ -164,8 +164,9 @@ def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -
 def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, gamma, gamma0, zeta, chi0, Phi,
                      Delta_theta0, phi_Delta_phi0, phi_dmu0, pstar, xi, phi, **rule) -> dict:
     """D0*, D^T*, D* at Sonine orders 1..N at one steady state, with the host's
-    first-order distribution at the same order (``host_vectors[n]`` = (a_vec, c_vec) of
-    :func:`sonine_gen.runtime.host.solve` at order n >= 2; order 1 has no host part).
+    first-order distribution ``host_vectors[n]`` = (a_vec, c_vec) of
+    :func:`sonine_gen.runtime.host.solve` for the tracer's order n >= 2 (order 1 has no host
+    part; ``evaluate`` takes the host at the same order n, a convergence study may not).
 
     In the basis L_k(x) V the systems of 3.6 and 3.8 read R_T t = X and R u = Y with
     R_T = R - (2 gamma*/theta + zeta*/2) G0 and G0_kk = (tau0/mu) int fM L_k^2 V^2 (m = T = 1),
@@ -179,8 +180,8 @@ def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, ga
     (3.11, 3.13 projected; K^T, K^1, Jh of :func:`collision_moments`; n sigma^3 = 6 phi/pi).
     At N = 1, 2 these are 4.11, 4.13 and b18, b22.  Orders n > 1 without ``host_vectors[n]``
     give D0* only (``DT``, ``D`` stop at the highest host order)."""
-    n_host = max(host_vectors) if host_vectors else 0
-    mom = collision_moments(N, mu, tau0, alpha0, host_order=min(max(n_host, 2), N), **rule)
+    n_host = max((len(a) + 1 for a, _ in host_vectors.values()), default=2)
+    mom = collision_moments(N, mu, tau0, alpha0, host_order=n_host, **rule)
     R = _tracer_R(mom["J"], mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
     G0 = tau0 / mu * tables.GRAM[0, :N]
     state = dict(mu=mu, omega=omega, tau0=tau0, theta=theta, gamma=gamma, zeta=zeta, chi0=chi0, Phi=Phi,
@@ -218,7 +219,7 @@ def transport_from_moments(mom: dict, R, G0, host_vectors: dict, state: dict, *,
         X, Y = X0[:n].copy(), Y0[:n].copy()
         if n >= 2:
             a, c = host_vectors[n]
-            cross = tau0 * chi0 * sbar**2 / sqrt2 * mom["Jh"][:n, 1:n]
+            cross = tau0 * chi0 * sbar**2 / sqrt2 * mom["Jh"][:n, 1:1 + len(a)]
             X -= cross @ a
             Y -= cross @ c
         t = solve(RT[:n, :n], X)
