@@ -72,3 +72,22 @@ def test_bad_input_names_the_parameter():
         sonine_gen.host(1.5, 0.1, 1.0)
     with pytest.raises(ValueError, match="lam"):
         sonine_gen.host_dilute(0.9, -1.0)
+
+
+def test_dry_host_is_the_known_granular_gas():
+    """No bath (homogeneous cooling state): at N = 2 the known dense granular-gas forms with
+    a2 = 0 (Garzo & Dufty 1999), written here from a7, 2.17 and the source rows of a5, a6:
+    a* = [1 + 3 chi phi (1+a)^2 (2a-1)/5]/(nu_kappa* - 2 zeta*),
+    c* = [a* zeta* (1 + phi dln chi) + 6 chi phi (1+a)(1 + phi dln chi/2) a (a-1)/5]/(nu_kappa* - 3 zeta*/2);
+    the elastic dilute dry gas is the bath-free one of the conductivity sequence."""
+    a, p = ALPHA[:50], PHI[:50]
+    r = sonine_gen.host_dry(a, p, order=2)
+    s = host_d3.evaluate(alpha=a, phi=p, tex=1.0)
+    chi, z, nuk, pd = s["chi"], s["zeta"], s["nu_kappa"], s["phi_dlnchi"]
+    a_known = (1 + 0.6 * chi * p * (1 + a) ** 2 * (2 * a - 1)) / (nuk - 2 * z)
+    assert np.max(np.abs(r["a_2"] / a_known - 1)) < 1e-13
+    coupling, source = a_known * z * (1 + pd), 1.2 * chi * p * (1 + a) * (1 + pd / 2) * a * (a - 1)
+    c_known = (coupling + source) / (nuk - 1.5 * z)
+    assert np.max(np.abs(r["c_2"] - c_known) * (nuk - 1.5 * z) / (np.abs(coupling) + np.abs(source))) < 1e-13
+    elastic = sonine_gen.host_dry(1.0, 1e-12, order=3)
+    assert abs(elastic["a_3"] / elastic["a_2"] - 45 / 44) < 1e-9

@@ -125,3 +125,20 @@ def test_evaluate_keys_at_order_n():
     high = sonine_gen.evaluate(**p, order=host.MAX_HOST_ORDER + 1)
     n = host.MAX_HOST_ORDER + 1  # D0* goes on, D^T* stops with the host's tables
     assert f"D0_{n}" in high and f"DT_{n}" not in high and f"DT_{n - 1}" in high
+
+
+def test_rates_of_the_dt_system():
+    """rateT (smallest real part of the eigenvalues of G0^-1 R_T) and detT are detT_1 at order
+    1 (4.11's denominator); validity(order=N) reads rateT_N."""
+    for p in POINTS[:4]:
+        r, _, _ = _at(p, 3)
+        g = tracer_d3.evaluate(**p)
+        scale = g["nu1"] + g["gamma0"]
+        assert abs(r["rateT"][0] - g["detT_1"]) < 1e-13 * scale and abs(r["detT"][0] - g["detT_1"]) < 1e-13 * scale
+        assert np.all(np.isfinite(r["rateT"]))
+    out = {"relax_ratio": np.array([2.0, 2.0]), "detT_1": np.array([1.0, 1.0]), "nu1": 1.0, "gamma0": 0.0,
+           "rateT_4": np.array([0.5, -0.1])}
+    assert list(sonine_gen.validity(out)["valid"]) == [True, True]
+    assert list(sonine_gen.validity(out, order=4)["fast_temperature"]) == [False, True]
+    with pytest.raises(ValueError, match="rateT_5"):
+        sonine_gen.validity(out, order=5)

@@ -43,7 +43,10 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
     ``order`` = N > 2 adds ``D0_3 .. D0_N``, ``DU_3 .. DU_N`` and, up to the host's highest
     order ``host.MAX_HOST_ORDER``, ``DT_n``, ``D_n``, ``Lambda_n``, ``Lambda_g_n``: the n-th
     Sonine approximations of :mod:`sonine_gen.runtime.higher_order` with the host at order n
-    (quadrature of the matrix elements, per point).  ``order`` = 1 drops the second-Sonine keys.
+    (quadrature of the matrix elements, per point), and ``detT_n``, ``rateT_n``: the
+    determinant and the slowest rate of the n-th order D^T* system per its Gram matrix
+    (``transport_from_moments``; detT_1 is the first-Sonine rate).  ``order`` = 1 drops the
+    second-Sonine keys.
     """
     _check_order(order)
     out = _general.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex)
@@ -70,7 +73,7 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict) -
     vectors = {n: host.solve(n, alpha=full["alpha"], **host_state) for n in range(2, n_host + 1)}
     keys = ("tau0", "theta", "gamma", "gamma0", "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0",
             "pstar", "xi")
-    res = {k: np.zeros((order,) + shape) for k in ("D0", "DT", "D")}
+    res = {k: np.zeros((order,) + shape) for k in ("D0", "DT", "D", "detT", "rateT")}
     for idx in np.ndindex(shape):
         p = {k: float(full[k][idx]) for k in ("mu", "omega", "alpha0", "phi")}
         st = {k: float(state[k][idx]) for k in keys}
@@ -87,6 +90,7 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict) -
         out[f"DU_{n}"] = ratio * res["D0"][n - 1]
     for n in range(3, n_host + 1):
         out[f"DT_{n}"], out[f"D_{n}"] = res["DT"][n - 1], res["D"][n - 1]
+        out[f"detT_{n}"], out[f"rateT_{n}"] = res["detT"][n - 1], res["rateT"][n - 1]
         out[f"Lambda_{n}"], out[f"Lambda_g_{n}"] = segregation_factors(
             out[f"DT_{n}"], out[f"D0_{n}"], out[f"D_{n}"], out["pstar"], out["xi"])
     return out
@@ -98,12 +102,23 @@ def segregation_factors(DT, D0, D, pstar, xi):
     return (xi * DT - (D0 + D) * pstar) / (xi * D0), -(D0 + D) / (xi * D0)
 
 
+#: meanings of the N-th order keys that have no second-order counterpart of the same form
+ORDER_N = {
+    "detT": "determinant of G0^-1 R_T, the n x n D^T* system in the Laguerre basis per its Gram matrix "
+            "(its zeros are the poles of D^T*[n]), Sonine order {n}",
+    "rateT": "smallest real part of the eigenvalues of G0^-1 R_T: the slowest relaxation of the tracer's velocity "
+             "moments against the growth of grad T (<= 0: D^T* in doubt), Sonine order {n}",
+}
+
+
 def describe(key: str) -> str:
     """What an output key of :func:`evaluate` means (the generated ``OUTPUTS``; the N-th
-    order keys ``D0_N``, ``DU_N`` take the meaning of their second-order key)."""
+    order keys take the meaning of their second-order key, or of :data:`ORDER_N`)."""
     if key in _general.OUTPUTS:
         return _general.OUTPUTS[key]
     base, _, n = key.rpartition("_")
+    if n.isdigit() and base in ORDER_N:
+        return ORDER_N[base].format(n=n)
     second = _general.OUTPUTS.get(f"{base}_2", "")
     return second.replace(", 2nd Sonine", f", Sonine order {n}") if n.isdigit() and second else ""
 

@@ -194,7 +194,13 @@ def transport_from_moments(mom: dict, R, G0, host_vectors: dict, state: dict, *,
                            sqrt2=math.sqrt(2.0), six_over_pi=6.0 / math.pi) -> dict:
     """The systems of :func:`transport_orders` from the collision moments ``mom`` (J, Jh, KT,
     K1), the matrix R and the diagonal ``G0``; ``solve``, ``sqrt2``, ``six_over_pi`` let the
-    40-digit reference (validation.higher_order_mp) run the same assembly on mpmath numbers."""
+    40-digit reference (validation.higher_order_mp) run the same assembly on mpmath numbers.
+
+    Also, per order n (float path): ``detT`` = det of G0^-1 R_T (n x n), whose zeros are the
+    poles of D^T*[n] (detT[1] is 4.11's denominator, the output ``detT_1``), and ``rateT``, the
+    smallest real part of the eigenvalues of G0^-1 R_T: the slowest relaxation of the
+    tracer's velocity moments against the growth rate 2 gamma*/theta + zeta*/2 of grad T;
+    rateT[1] = detT[1]."""
     st = state
     N = R.shape[0]
     G0 = np.asarray(G0)
@@ -211,11 +217,14 @@ def transport_from_moments(mom: dict, R, G0, host_vectors: dict, state: dict, *,
     Y0[0] -= mu * st["xi"] * G0[0]
     e0 = 0 * G0
     e0[0] = 1
-    out = {"D0": [], "DT": [], "D": []}
+    out = {"D0": [], "DT": [], "D": [], "detT": [], "rateT": []}
     for n in range(1, N + 1):
         out["D0"].append(tau0 * 3 * tau0 / mu * solve(R[:n, :n], e0[:n])[0])
         if n >= 2 and n not in host_vectors:  # beyond the host's tables: D0* only
             continue
+        if solve is np.linalg.solve:  # the rates of the D^T* system (float path only)
+            out["detT"].append(np.linalg.det(RT[:n, :n] / G0[:n, None]))
+            out["rateT"].append(np.min(np.linalg.eigvals(RT[:n, :n] / G0[:n, None]).real))
         X, Y = X0[:n].copy(), Y0[:n].copy()
         if n >= 2:
             a, c = host_vectors[n]

@@ -49,14 +49,24 @@ def operator(order: int, alpha, theta, gamma, chi):
     return G, F + np.asarray(chi)[ex] * L / math.sqrt(2.0)
 
 
-def solve(order: int, *, alpha, theta, gamma, zeta, chi, n_sigma_d, phi_dlnchi, Phi):
+def solve(order: int, *, alpha, theta, gamma, zeta, chi, n_sigma_d, phi_dlnchi, Phi, dry: bool = False):
     """(a_vec, c_vec), each of shape (..., N-1): the reduced Sonine coefficients a^(k)*,
-    c^(k)* (k = 1..N-1) of A = fM T sum a^(k) L_k V and C likewise, at each point."""
+    c^(k)* (k = 1..N-1) of A = fM T sum a^(k) L_k V and C likewise, at each point.
+
+    ``dry``: the homogeneous cooling state instead of the steady state (no bath, gamma = 0):
+    the time derivative -zeta T d/dT - 3 zeta/2 acting on A (T d/dT A = -A - div_V(V A)/2 by
+    dimensional analysis) gives -zeta/2 (G + D) instead of -(2 gamma/theta + zeta/2) G, and
+    -zeta/2 D on C (D the drift moments; with the S mode, D_11 = 3 G_11: nu_kappa* - 2 zeta*
+    and nu_kappa* - 3 zeta*/2, the known dry denominators)."""
     n = order
     G, K = operator(n, alpha, theta, gamma, chi)
     ex = (...,) + (None, None)
     q = 0.5 * (1.0 + np.asarray(alpha, dtype=float))
-    MA = K - (2.0 * np.asarray(gamma) / np.asarray(theta) + 0.5 * np.asarray(zeta))[ex] * G
+    if dry:
+        K = K - (0.5 * np.asarray(zeta))[ex] * (2.0 * sonine_tables_d3.FP_DRIFT[1:n, 1:n])
+        MA = K - (0.5 * np.asarray(zeta))[ex] * G
+    else:
+        MA = K - (2.0 * np.asarray(gamma) / np.asarray(theta) + 0.5 * np.asarray(zeta))[ex] * G
     src = np.asarray(chi) * np.asarray(n_sigma_d)
     kT = _qpoly(tables.TRANSFER_T[1:n], q)
     k1 = 0.5 * (1.0 - np.asarray(alpha, dtype=float))[..., None] * _qpoly(tables.TRANSFER_1[:n - 1], q)  # (1 - q) P
@@ -68,11 +78,11 @@ def solve(order: int, *, alpha, theta, gamma, zeta, chi, n_sigma_d, phi_dlnchi, 
     return a, c
 
 
-def _result(state: dict, order: int) -> dict:
-    a, c = solve(order, **state)
-    out = {"theta": state["theta"]}
+def _result(state: dict, order: int, dry: bool = False) -> dict:
+    a, c = solve(order, **state, dry=dry)
+    out = {} if dry else {"theta": state["theta"]}
     for n in range(2, order + 1):
-        an, cn = (a, c) if n == order else solve(n, **state)
+        an, cn = (a, c) if n == order else solve(n, **state, dry=dry)
         out[f"a_{n}"], out[f"c_{n}"] = an[..., 0], cn[..., 0]
     out[f"a_vec_{order}"], out[f"c_vec_{order}"] = a, c
     return out
@@ -99,3 +109,17 @@ def host_dilute(alpha, lam, order: int = 2) -> dict:
     state = {k: s[k] for k in ("theta", "gamma", "zeta", "Phi")}
     state.update(chi=zero + 1.0, n_sigma_d=zero, phi_dlnchi=zero)
     return _result({"alpha": np.broadcast_to(alpha, s["theta"].shape), **state}, order)
+
+
+def host_dry(alpha, phi, order: int = 2) -> dict:
+    """As :func:`host` for the dry granular gas (no gas phase; homogeneous cooling state,
+    ``solve(dry=True)``): ``a_2 .. a_N``, ``c_2 .. c_N``, ``a_vec_N``, ``c_vec_N``; at N = 2
+    a* = [1 + 3 chi phi (1+alpha)^2 (2 alpha - 1)/5]/(nu_kappa* - 2 zeta*) (Garzo & Dufty 1999
+    with a2 = 0).  zeta*, chi and phi dln chi/dphi do not depend on the bath (the host scene is
+    evaluated at T_ex* = 1 for them)."""
+    check_order(order)
+    s = host_d3.evaluate(alpha=alpha, phi=phi, tex=1.0)
+    state = {k: s[k] for k in ("zeta", "chi", "n_sigma_d", "phi_dlnchi")}
+    zero = np.zeros_like(s["zeta"])
+    state.update(theta=zero + 1.0, gamma=zero, Phi=s["zeta"] * (1.0 + s["phi_dlnchi"]))  # n dzeta/dn, zeta ~ n chi
+    return _result({"alpha": np.broadcast_to(alpha, s["zeta"].shape), **state}, order, dry=True)

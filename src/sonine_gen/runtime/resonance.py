@@ -31,7 +31,7 @@ NEAR_POLE = 0.1
 AFFECTED = ("DT_1", "DT_2", "D_1", "D_2", "Lambda_1", "Lambda_2", "Lambda_g_1", "Lambda_g_2")
 
 
-def validity(out: dict, near: float = NEAR_POLE) -> dict[str, np.ndarray]:
+def validity(out: dict, near: float = NEAR_POLE, order: int | None = None) -> dict[str, np.ndarray]:
     """Masks from the ``relax_ratio`` (and, when present, ``detT_1``, ``nu1``, ``gamma0``) of
     ``out`` (a result of ``sonine_gen.evaluate``):
 
@@ -41,12 +41,17 @@ def validity(out: dict, near: float = NEAR_POLE) -> dict[str, np.ndarray]:
     * ``slow_tracer``: relax_ratio < 1 (tau0 relaxes more slowly than theta);
     * ``fast_temperature``: detT_1 <= 0 (grad ln T relaxes faster than the tracer's velocity);
     * ``valid``: none of these, and relax_ratio finite.  D0*, D_U* are meaningful everywhere.
+
+    ``order`` = N > 2 (``out`` from ``evaluate(order=N)``): the D^T* conditions of the N-th
+    order, with ``rateT_N``, the slowest relaxation rate of its system, in place of detT_1
+    (which it equals at N = 1; docs/transport_orders.md: the determinant's sign is no flag at
+    N > 2, where several rates may be negative).
     """
     r = np.asarray(out["relax_ratio"], dtype=float)
     near_res = np.abs(r - 1) < near
     slow = r < 1
     if "detT_1" in out:
-        near_det, fast_t = determinant_masks(out, near)
+        near_det, fast_t = determinant_masks(out, near, order)
     else:
         near_det = fast_t = np.zeros(r.shape, dtype=bool)
     near_pole = near_res | near_det
@@ -55,10 +60,14 @@ def validity(out: dict, near: float = NEAR_POLE) -> dict[str, np.ndarray]:
             "valid": np.isfinite(r) & ~near_pole & ~slow & ~fast_t}
 
 
-def determinant_masks(out: dict, near: float = NEAR_POLE):
-    """(near_determinant, fast_temperature) from ``detT_1`` and the tracer's velocity
-    relaxation nu1* + gamma0* (gamma0* = 0 without a bath, as for the dry mixture)."""
-    det = np.asarray(out["detT_1"], dtype=float)
+def determinant_masks(out: dict, near: float = NEAR_POLE, order: int | None = None):
+    """(near_determinant, fast_temperature) from ``detT_1`` (or ``rateT_N`` for ``order`` =
+    N > 2) and the tracer's velocity relaxation nu1* + gamma0* (gamma0* = 0 without a bath,
+    as for the dry mixture)."""
+    key = f"rateT_{order}" if order is not None and order > 2 else "detT_1"
+    if key not in out:
+        raise ValueError(f"order {order}: {key} is not among the outputs (evaluate with order={order})")
+    det = np.asarray(out[key], dtype=float)
     rate = np.asarray(out["nu1"]) + np.asarray(out.get("gamma0", 0.0))
     return np.abs(det) < near * rate, det <= 0
 

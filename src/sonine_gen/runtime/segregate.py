@@ -54,19 +54,32 @@ def _check_g(g):
     return g
 
 
-def _orders(reference: str):
-    return (1, 2) if reference == "suspension" else (1,)
+def _orders(reference: str, order: int = 2):
+    """The Sonine orders of Lambda that ``reference`` offers up to ``order`` (the dry
+    reference has the first only; the suspension up to the host's highest order)."""
+    from sonine_gen.runtime.host import MAX_HOST_ORDER
+
+    if reference != "suspension":
+        return (1,)
+    if not (isinstance(order, (int, np.integer)) and not isinstance(order, bool) and 1 <= order <= MAX_HOST_ORDER):
+        raise ValueError(f"order must be an integer in [1, {MAX_HOST_ORDER}], got {order!r}")
+    return tuple(range(1, max(order, 2) + 1))
 
 
 def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", order=None):
     """The outputs of the scene behind ``reference`` (tex is not used by the dry one);
-    ``order=1`` may return only the first-Sonine outputs."""
+    ``order=1`` may return only the first-Sonine outputs, ``order`` > 2 adds the N-th
+    Sonine keys (:func:`sonine_gen.evaluate`, per point)."""
     mod = _module(reference, order)
     kw = dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
     if reference == "suspension":
         if tex is None:
             raise ValueError("tex (T_ex* > 0) is required for reference='suspension'")
         kw["tex"] = tex
+        if order is not None and order > 2:
+            from sonine_gen.runtime.evaluate import evaluate as evaluate_n
+
+            return evaluate_n(**kw, order=order)
     return mod.evaluate(**kw)
 
 
@@ -103,10 +116,11 @@ def _negligible(out: dict, g, order: int):
     return np.abs(t1) + np.abs(t2) <= 1e-12 * np.abs(out["xi"] * D0) * (np.abs(g) + out["pstar"])
 
 
-def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension") -> dict:
+def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension", order=2) -> dict:
     """Segregation factor Lambda (8.3) at g* = ``g`` (broadcasting; ``g=0``: no gravity,
     ``g=-inf``: gravity only).  Returns ``Lambda_1``, ``Lambda_2`` (first and second Sonine;
-    the dry reference has only ``Lambda_1``), ``regime_1``, ``regime_2`` ("BNE" for
+    the dry reference has only ``Lambda_1``; ``order`` = N > 2 adds ``Lambda_3 .. Lambda_N``
+    with the host at the same order), ``regime_1``, ``regime_2``, ... ("BNE" for
     Lambda > 0, "RBNE" for Lambda < 0, "none" at Lambda = 0) and, for the suspension,
     ``relax_ratio``, ``detT_1`` and ``valid`` (False near the Delta_theta0 pole, for
     relax_ratio < 1 or detT_1 <= 0, where Lambda is not meaningful:
@@ -114,9 +128,10 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
     the D^T* conditions count only where Phi != 0).  For infinite g the
     Lambda entries are +-inf with the sign of the limit."""
     g = _check_g(g)
-    out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference)
+    orders = _orders(reference, order)
+    out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference, order=max(orders) if max(orders) > 2 else None)
     res = {}
-    for k in _orders(reference):
+    for k in orders:
         lam, _ = combine(out, g, k)
         with np.errstate(invalid="ignore"):  # 0 * inf where Lambda_g = 0 (equivalent tracer): Lambda = 0
             lam = np.where(np.isinf(g) & (lam != 0), np.sign(lam) * np.inf, lam)
@@ -124,7 +139,7 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
         res[f"regime_{k}"] = np.where(lam > 0, "BNE", np.where(lam < 0, "RBNE", "none"))
     if reference == "suspension":
         res["relax_ratio"], res["detT_1"] = out["relax_ratio"], out["detT_1"]
-        res["valid"] = np.broadcast_to(_valid(out, g), np.shape(res["Lambda_1"]))
+        res["valid"] = np.broadcast_to(_valid(out, g, max(orders)), np.shape(res["Lambda_1"]))
     return res
 
 
@@ -152,7 +167,7 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     """Every point of Lambda = 0 (8.4) on the lines sigma0/sigma = const of ``omega``, for
     m0/m in ``mu_range`` (log grid of ``n_mu`` points), classified as described in the
     module docstring; zeros are linked into branches by continuity in ln m0/m."""
-    if order not in _orders(reference):
+    if order not in _orders(reference, order if reference == "suspension" else 1):
         raise ValueError(f"order must be one of {_orders(reference)} for reference={reference!r}, got {order!r}")
     lo_mu, hi_mu = mu_range
     if not 0 < lo_mu < hi_mu:
@@ -179,23 +194,23 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
             px, po = _bisect_sign_changes(lambda o, m, c=cause: lam_at(o, m)[4][c], O, Mu, den, cells[cause],
                                           iterations)
             poles += [(float(o_), float(m_), cause) for o_, m_ in zip(po, px)]
-    ok = _valid(zout, g)[is_zero]
+    ok = _valid(zout, g, order)[is_zero]
     zeros = _branches(om[is_zero], x[is_zero], np.c_[res[is_zero], ok])
     params = dict(alpha=alpha, alpha0=alpha0, phi=phi, tex=tex, g=float(g), order=order, reference=reference)
     return MarginalCurve(zeros, sorted(poles), params, unconfirmed=int((~is_zero).sum()))
 
 
-def _valid(out: dict, g) -> np.ndarray:
+def _valid(out: dict, g, order: int | None = None) -> np.ndarray:
     """Where Lambda at g* is meaningful: :func:`sonine_gen.validity` for the suspension; for
     the dry mixture its D^T* conditions with nu1* - zeta* in place of detT_1.  For
     |g*| -> oo Lambda involves D^T* only through Phi D^T* in D* (b21), so the D^T*
     conditions matter only where Phi != 0 (not for elastic collisions)."""
-    near_det, fast_t = determinant_masks(out)
+    near_det, fast_t = determinant_masks(out, order=order)
     bad_det = near_det | fast_t
     if np.isinf(g):
         bad_det = bad_det & (np.asarray(out["Phi"]) != 0)
     if "relax_ratio" in out:
-        v = validity(out)
+        v = validity(out, order=order)
         return np.isfinite(out["relax_ratio"]) & ~v["near_resonance"] & ~v["slow_tracer"] & ~bad_det
     return ~bad_det
 
