@@ -60,6 +60,15 @@ def fokker_planck_matrices(N: int, a0: float, m0: float) -> tuple[np.ndarray, np
     return tables.FP_DRIFT[:N, :N] / a0, tables.FP_DIFFUSION[:N, :N] / m0
 
 
+def lean_rule(n: int, n_rad: int = 48) -> dict:
+    """The lean product rule for moments of Sonine order n (tracer or host): n_herm = 2n (exact
+    in G for the degree 4n - 2 integrand), n_cos = n + 2 (exact in cos), n_rad = 48 (the only
+    inexact rule; docs/sonine_reliability.md measures it).  About 12x cheaper than the default
+    rule of :func:`collision_moments`, as accurate against the 40-digit engine
+    (tests/runtime/test_transport_orders.py)."""
+    return dict(n_herm=2 * n, n_cos=n + 2, n_rad=n_rad)
+
+
 def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, **rule) -> np.ndarray:
     """J_kl = int L_k(x1) V1 . J0[f0M L_l V, fM] with unit densities, chi0 = sbar = 1."""
     return collision_moments(N, mu, tau0, alpha0, **rule)["J"]
@@ -177,11 +186,12 @@ def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, ga
         Y = phi Delta_phi0 (G0_00 e_0 - G0_11 e_1) - mu xi G0_00 e_0
             + tau0 (n sigma^3/phi) phi d(mu0/T)/dphi K^1/8 - tau0 chi0 sbar^2 Jh c*/sqrt 2 + Phi G0 t
 
-    (3.11, 3.13 projected; K^T, K^1, Jh of :func:`collision_moments`; n sigma^3 = 6 phi/pi).
+    (3.11, 3.13 projected; K^T, K^1, Jh of :func:`collision_moments`, by default with the
+    :func:`lean_rule`; n sigma^3 = 6 phi/pi).
     At N = 1, 2 these are 4.11, 4.13 and b18, b22.  Orders n > 1 without ``host_vectors[n]``
     give D0* only (``DT``, ``D`` stop at the highest host order)."""
     n_host = max((len(a) + 1 for a, _ in host_vectors.values()), default=2)
-    mom = collision_moments(N, mu, tau0, alpha0, host_order=n_host, **rule)
+    mom = collision_moments(N, mu, tau0, alpha0, host_order=n_host, **(rule or lean_rule(max(N, n_host))))
     R = _tracer_R(mom["J"], mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
     G0 = tau0 / mu * tables.GRAM[0, :N]
     state = dict(mu=mu, omega=omega, tau0=tau0, theta=theta, gamma=gamma, zeta=zeta, chi0=chi0, Phi=Phi,

@@ -29,7 +29,8 @@ ERR_LEVELS = (1e-2, 1e-3)  # the 1 % and 0.1 % levels of the brief
 
 
 def lean_rule(N: int, n_rad: int = 48) -> dict:
-    return dict(n_herm=2 * N, n_cos=N + 2, n_rad=n_rad)
+    """The runtime's lean rule (``higher_order.lean_rule``, written there once)."""
+    return higher_order.lean_rule(N, n_rad)
 
 
 def solve_orders(R, *, mu, tau0, **_):
