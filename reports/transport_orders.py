@@ -44,6 +44,63 @@ def orders(p: dict, host_of, n_tracer: int = N_MAX) -> dict:
     return {"DT": r["DT"], "D": r["D"], "Lambda": lam}
 
 
+N_PAPER = 6  # the order taken as converged for the paper's systems (the tables above: <= 1e-5 from 8)
+
+
+def _relative(vals: dict, key: str, n: int):
+    """|X[n]/X[N_PAPER] - 1| for X = key, elementwise."""
+    return np.abs(vals[f"{key}_{n}"] / vals[f"{key}_{N_PAPER}"] - 1)
+
+
+def paper_systems_section() -> list[str]:
+    """D^T*, D*, Lambda at orders 1, 2 against order N_PAPER along the curves of Figs. 1-4
+    (alpha = alpha0) and 9-12 (alpha0), and the share of each Fig. 13-17 plane (coarse grid)
+    where Lambda[2] is off by > 1 %, > 10 % or has the other sign."""
+    from reports.paper_figures import FIG1_4, FIG9_12, FIG9_12_SYSTEMS, MU_RANGE, OMEGA, PHASE, PHASE_TEX
+
+    a = np.linspace(0.5, 1.0, 11)
+    curves = [(f"Figs. 1-4, (m0/m, s0/s) = ({mu:g}, {om:g}), alpha = alpha0", dict(
+        mu=mu, omega=om, alpha=a, alpha0=a, phi=FIG1_4["phi"], tex=FIG1_4["tex"])) for mu, om in FIG1_4["systems"]]
+    systems = sorted({s for v in FIG9_12_SYSTEMS.values() for s in v})
+    curves += [(f"Figs. 9-12, ({mu:g}, {om:.3g}), alpha0 (alpha = {FIG9_12['alpha']})", dict(
+        mu=mu, omega=om, alpha0=a, **FIG9_12)) for mu, om in systems]
+    rows = []
+    for label, p in curves:
+        v = evaluate(**p, order=N_PAPER)
+        for key in ("DT", "D", "Lambda"):
+            e1, e2 = _relative(v, key, 1), _relative(v, key, 2)
+            rows.append([label, key, f"{e1.max():.2%}", f"{e2.max():.2%}", f"{a[e2.argmax()]:.2f}",
+                         ">10 %" if e2.max() > 0.1 else (">1 %" if e2.max() > 0.01 else "")])
+    out = ["## The paper's systems: how far the first and second Sonine are from order 6", "",
+           f"Largest |X[k]/X[{N_PAPER}] - 1| along each curve (11 points in [0.5, 1]), host at the tracer's order.", "",
+           *table(["curve", "X", "k = 1", "k = 2", "at", "mark"], rows), ""]
+    om, mu = np.linspace(OMEGA[0], OMEGA[-1], 8), np.geomspace(*MU_RANGE, 12)
+    O, M = np.meshgrid(om, mu, indexing="ij")
+    rows = []
+    for fig_no, (alpha, phis, g) in PHASE.items():
+        for phi in phis:
+            v = evaluate(mu=M, omega=O, alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX, order=N_PAPER)
+            gf = 0.0 if np.isinf(g) else g
+            lam = {n: (v[f"Lambda_g_{n}"] * np.sign(g) if np.isinf(g) else v[f"Lambda_{n}"] + gf * v[f"Lambda_g_{n}"])
+                   for n in (2, N_PAPER)}
+            ok = sonine_validity(v)
+            err = np.abs(lam[2] / lam[N_PAPER] - 1)[ok]
+            flip = (np.sign(lam[2]) != np.sign(lam[N_PAPER]))[ok]
+            rows.append([f"{fig_no}", f"{alpha}", f"{phi}", "-inf" if np.isinf(g) else f"{g:g}", f"{ok.sum()}",
+                         f"{(err > 0.01).mean():.0%}", f"{(err > 0.1).mean():.0%}", f"{flip.sum()}"])
+    return out + [f"## Figs. 13-17: Lambda[2] against Lambda[{N_PAPER}] on a coarse grid", "",
+                  f"8 x 12 points (sigma0/sigma in [{OMEGA[0]}, {OMEGA[-1]}], m0/m log-spaced in {MU_RANGE}), where",
+                  f"`validity(order={N_PAPER})` holds; for g* = -inf the sign is that of -Lambda_g. 'other sign': the",
+                  "second Sonine puts the point on the other side of a BNE/RBNE boundary.", "",
+                  *table(["Fig.", "alpha", "phi", "g*", "valid points", "> 1 %", "> 10 %", "other sign"], rows), ""]
+
+
+def sonine_validity(v: dict):
+    from sonine_gen.runtime.resonance import validity
+
+    return validity(v, order=N_PAPER)["valid"]
+
+
 def rate_section(n_box: int = 20000, n_each: int = 12, order: int = 6) -> list[str]:
     """Does the flag detT_1 <= 0 keep its meaning at order N?  Points of a seeded box where
     detT_1 <= 0 and where 0 < detT_1 < 0.1 (nu1* + gamma0*), with the N-th order's slowest
@@ -98,7 +155,7 @@ def main() -> None:
         t2 = tracer2["DT"]
         rows.append([label, "DT", "tracer at 2"] + ["", *[f"{v:.6g}" for v in t2]] + [f"{t2[-1] / t2[0] - 1:+.2%}"])
     lines += table(header, rows)
-    lines += ["", *rate_section()]
+    lines += ["", *paper_systems_section(), *rate_section()]
     OUT.write_text("\n".join(lines) + "\n")
     print(f"wrote {OUT}")
 
