@@ -142,3 +142,12 @@ def test_rates_of_the_dt_system():
     assert list(sonine_gen.validity(out, order=4)["fast_temperature"]) == [False, True]
     with pytest.raises(ValueError, match="rateT_5"):
         sonine_gen.validity(out, order=5)
+
+
+def test_the_warning_of_order_n():
+    from sonine_gen.runtime.resonance import warnings
+
+    out = {"relax_ratio": 2.0, "detT_1": 1.0, "nu1": 1.0, "gamma0": 0.0, "rateT_4": -0.1}
+    assert warnings(out) == [] and warnings(out, order=2) == []
+    (msg,) = warnings(out, order=4)
+    assert "rateT_4 = -0.1 <= 0" in msg

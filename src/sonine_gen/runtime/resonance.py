@@ -72,8 +72,9 @@ def determinant_masks(out: dict, near: float = NEAR_POLE, order: int | None = No
     return np.abs(det) < near * rate, det <= 0
 
 
-def warnings(out: dict, near: float = NEAR_POLE) -> list[str]:
-    """Human-readable warnings for one parameter point (used by the CLI)."""
+def warnings(out: dict, near: float = NEAR_POLE, order: int | None = None) -> list[str]:
+    """Human-readable warnings for one parameter point (used by the CLI); ``order`` = N > 2
+    adds the N-th order's D^T* rate ``rateT_N`` (:func:`validity`)."""
     r = float(np.asarray(out["relax_ratio"]).reshape(-1)[0])
     msgs = []
     if abs(r - 1) < near:
@@ -86,6 +87,11 @@ def warnings(out: dict, near: float = NEAR_POLE) -> list[str]:
         msgs.append(f"nu1* + gamma0* - 2 gamma*/theta - zeta*/2 = {float(np.asarray(out['detT_1']).reshape(-1)[0]):.4g}"
                     " <= 0: grad T relaxes faster than the tracer's velocity, the D^T* response is not slaved "
                     "to the gradient; D^T*, D*, Lambda are in doubt (docs/resonance.md)")
+    key = f"rateT_{order}"
+    if order is not None and order > 2 and key in out and float(np.asarray(out[key]).reshape(-1)[0]) <= 0:
+        msgs.append(f"{key} = {float(np.asarray(out[key]).reshape(-1)[0]):.4g} <= 0: the slowest rate of the "
+                    f"order-{order} D^T* system is not positive; D^T*[{order}], D*[{order}], Lambda[{order}] are in "
+                    "doubt (docs/transport_orders.md)")
     return msgs
 
 
