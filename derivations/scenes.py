@@ -129,6 +129,18 @@ def host_dilute_scene() -> Scene:
     return _host(dilute_scene(), "host_dilute_d3", HOST_DILUTE_DOC, HOST_DILUTE_KEYS, ["alpha", "lam"], {})
 
 
+STATE_DRY_KEYS = ["tau0", "zeta", "chi0", "Phi", "phi_Delta_phi0", "phi_dmu0", "pstar", "xi"]
+STATE_DRY_DOC = """State of the dry reference (homogeneous cooling state, d = 3) for its N-th Sonine runtime
+(evaluate_dry(order=N)).  Same inputs and values as tracer_dry_d3."""
+
+
+@lru_cache(maxsize=None)
+def state_dry_scene() -> Scene:
+    g = dry_scene()
+    outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_DRY_KEYS}
+    return Scene("state_dry_d3", STATE_DRY_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_DRY_KEYS), g.rewrites)
+
+
 @lru_cache(maxsize=None)
 def state_dilute_scene() -> Scene:
     g = dilute_scene()
@@ -274,6 +286,7 @@ SCENES = [
     ("segregation_d3", segregation_scene, r"Segregation: first-Sonine $\Lambda$ of the general scene only"),
     ("state_d3", state_scene, r"Steady state and closures of the general scene (runtime, DSMC)"),
     ("state_dilute_d3", state_dilute_scene, r"Steady state of the dilute scene (runtime)"),
+    ("state_dry_d3", state_dry_scene, r"State of the dry reference (runtime)"),
     ("host_d3", host_scene, r"The grains alone: steady state and second-Sonine $a^*$, $c^*$ (host at order $N$)"),
     ("host_dilute_d3", host_dilute_scene, r"The grains alone, dilute: steady state and $a^*$, $c^*$"),
 ]

@@ -151,3 +151,30 @@ def test_the_warning_of_order_n():
     assert warnings(out) == [] and warnings(out, order=2) == []
     (msg,) = warnings(out, order=4)
     assert "rateT_4 = -0.1 <= 0" in msg
+
+
+def test_dry_reference_at_order_n():
+    """The dry mixture (homogeneous cooling state): its order 1 is the generated tracer_dry_d3
+    (an independent assembly: the HCS time derivative as -zeta/2 times the drift moments),
+    and elastic collisions give the suspension at vanishing drag (T_ex* = 1e16, gamma* ~ 6e-8)
+    at every order, as docs/dry_reference.md checks at first order."""
+    from sonine_gen.generated import tracer_dry_d3
+
+    p = dict(mu=np.array([4.0, 0.5]), omega=np.array([2.0, 0.8]), alpha=0.8, alpha0=0.7, phi=0.2)
+    r = sonine_gen.evaluate_dry(**p, order=4)
+    g = tracer_dry_d3.evaluate(**p)
+    for k in ("D0_1", "DT_1", "D_1", "Lambda_1"):
+        assert np.array_equal(r[k], g[k])  # order 1 stays the generated module
+    st = {k: float(v[0]) for k, v in sonine_gen.generated.state_dry_d3.evaluate(**p).items()}
+    st.update(theta=1.0, gamma=0.0, gamma0=0.0, Delta_theta0=0.0)
+    hv = {2: host.solve(2, alpha=np.float64(0.8), **{k: np.asarray(v)[0] for k, v in host.dry_state(
+        np.array([0.8]), np.array([0.2])).items()}, dry=True)}
+    t = higher_order.transport_orders(2, hv, mu=4.0, omega=2.0, alpha0=0.7, phi=0.2, dry=True, **st)
+    scale = abs(st["tau0"]) + 4.0 * st["pstar"]
+    assert abs(t["D0"][0] / g["D0_1"][0] - 1) < 1e-13 and abs(t["DT"][0] - g["DT_1"][0]) < 1e-13 * scale
+    assert abs(t["D"][0] - g["D_1"][0]) < 1e-12 * (abs(g["D_1"][0]) + abs(st["Phi"] * g["DT_1"][0]))
+    el = dict(mu=np.array([4.0, 0.5]), omega=np.array([2.0, 0.8]), alpha=1.0, alpha0=1.0, phi=0.2)
+    dry, sus = sonine_gen.evaluate_dry(**el, order=4), sonine_gen.evaluate(**el, tex=1e16, order=4)
+    for n in (2, 3, 4):
+        for k in ("D0", "DT", "D"):
+            assert np.allclose(dry[f"{k}_{n}"], sus[f"{k}_{n}"], rtol=1e-6, atol=0), (k, n)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sonine_gen.generated import host_d3, host_dilute_d3, sonine_tables_d3, state_d3, state_dilute_d3
+from sonine_gen.generated import host_d3, host_dilute_d3, sonine_tables_d3, state_d3, state_dilute_d3, state_dry_d3
 from sonine_gen.generated import tracer_d2 as _disks
 from sonine_gen.generated import tracer_d3 as _general
 from sonine_gen.generated import tracer_dilute_d3 as _dilute
@@ -60,9 +60,9 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
     return _higher_orders(order, out, inputs, state, hs)
 
 
-def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict) -> dict:
-    """``out`` with the orders 3..``order`` (see :func:`evaluate`): the host vectors for all
-    points at once, then the tracer's systems per point."""
+def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict, dry: bool = False) -> dict:
+    """``out`` with the orders 3..``order`` (see :func:`evaluate`; from 2 for ``dry``): the
+    host vectors for all points at once, then the tracer's systems per point."""
     shape = out["tau0"].shape
     full = {k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in inputs.items()}
     host_state = {k: np.broadcast_to(hs[k], shape) if k in hs else np.zeros(shape)
@@ -70,25 +70,28 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict) -
     if "chi" not in hs:  # dilute: chi = 1, no collisional transfer
         host_state["chi"] = np.ones(shape)
     n_host = min(order, host.MAX_HOST_ORDER)
-    vectors = {n: host.solve(n, alpha=full["alpha"], **host_state) for n in range(2, n_host + 1)}
+    vectors = {n: host.solve(n, alpha=full["alpha"], **host_state, dry=dry) for n in range(2, n_host + 1)}
     keys = ("tau0", "theta", "gamma", "gamma0", "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0",
             "pstar", "xi")
+    if dry:  # no bath, no Delta_theta0 (docs/dry_reference.md)
+        state = {**state, **{k: np.zeros(shape) for k in ("gamma", "gamma0", "Delta_theta0")}, "theta": np.ones(shape)}
     res = {k: np.zeros((order,) + shape) for k in ("D0", "DT", "D", "detT", "rateT")}
     for idx in np.ndindex(shape):
         p = {k: float(full[k][idx]) for k in ("mu", "omega", "alpha0", "phi")}
         st = {k: float(state[k][idx]) for k in keys}
         st["chi0"] = float(state["chi0"][idx]) if "chi0" in state else 1.0
         hv = {n: (a[idx], c[idx]) for n, (a, c) in vectors.items()}
-        r = higher_order.transport_orders(order, hv, **p, **st)
+        r = higher_order.transport_orders(order, hv, **p, **st, dry=dry)
         for k in res:
             res[k][(slice(0, len(r[k])),) + idx] = r[k]
     # D_U*[N] = (gamma0* - gamma*)/tau0 D0*[N] at every order (higher_order's docstring); the
     # ratio from the first order, whose gamma0* - gamma* the model forms without cancellation
-    ratio = out["DU_1"] / out["D0_1"]
-    for n in range(3, order + 1):
+    first = 2 if dry else 3
+    for n in range(first, order + 1):
         out[f"D0_{n}"] = res["D0"][n - 1]
-        out[f"DU_{n}"] = ratio * res["D0"][n - 1]
-    for n in range(3, n_host + 1):
+        if "DU_1" in out:
+            out[f"DU_{n}"] = out["DU_1"] / out["D0_1"] * res["D0"][n - 1]
+    for n in range(first, n_host + 1):
         out[f"DT_{n}"], out[f"D_{n}"] = res["DT"][n - 1], res["D"][n - 1]
         out[f"detT_{n}"], out[f"rateT_{n}"] = res["detT"][n - 1], res["rateT"][n - 1]
         out[f"Lambda_{n}"], out[f"Lambda_g_{n}"] = segregation_factors(
@@ -144,8 +147,17 @@ def evaluate_disks(mu, omega, alpha, alpha0, phi, lam, lam0):
     return _disks.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, lam=lam, lam0=lam0)
 
 
-def evaluate_dry(mu, omega, alpha, alpha0, phi):
+def evaluate_dry(mu, omega, alpha, alpha0, phi, order=1):
     """The dry granular mixture (no gas phase; homogeneous cooling state), first Sonine:
     ``tau0, zeta, zeta0, nu1, D0_1, D_1, DT_1, Phi, detT_1, pstar, xi, Lambda_1, Lambda_g_1``
-    (:mod:`sonine_gen.generated.tracer_dry_d3`, docs/dry_reference.md)."""
-    return _dry.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+    (:mod:`sonine_gen.generated.tracer_dry_d3`, docs/dry_reference.md).  ``order`` = N >= 2
+    adds ``D0_n``, ``DT_n``, ``D_n``, ``Lambda_n``, ``Lambda_g_n``, ``detT_n``, ``rateT_n``
+    for n = 2..N (N <= host.MAX_HOST_ORDER for D^T*, D*) with the dry host at order n
+    (:func:`sonine_gen.runtime.host.host_dry`)."""
+    _check_order(order)
+    out = _dry.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+    if order == 1:
+        return out
+    state = state_dry_d3.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+    return _higher_orders(order, out, dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi), state,
+                          host.dry_state(alpha, phi), dry=True)

@@ -171,7 +171,7 @@ def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -
 
 
 def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, gamma, gamma0, zeta, chi0, Phi,
-                     Delta_theta0, phi_Delta_phi0, phi_dmu0, pstar, xi, phi, **rule) -> dict:
+                     Delta_theta0, phi_Delta_phi0, phi_dmu0, pstar, xi, phi, dry: bool = False, **rule) -> dict:
     """D0*, D^T*, D* at Sonine orders 1..N at one steady state, with the host's
     first-order distribution ``host_vectors[n]`` = (a_vec, c_vec) of
     :func:`sonine_gen.runtime.host.solve` for the tracer's order n >= 2 (order 1 has no host
@@ -189,10 +189,17 @@ def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, ga
     (3.11, 3.13 projected; K^T, K^1, Jh of :func:`collision_moments`, by default with the
     :func:`lean_rule`; n sigma^3 = 6 phi/pi).
     At N = 1, 2 these are 4.11, 4.13 and b18, b22.  Orders n > 1 without ``host_vectors[n]``
-    give D0* only (``DT``, ``D`` stop at the highest host order)."""
+    give D0* only (``DT``, ``D`` stop at the highest host order).
+
+    ``dry``: the homogeneous cooling state (docs/dry_reference.md; gamma = gamma0 = 0,
+    Delta_theta0 = 0, theta = 1): the time derivative -zeta T d/dT on the unknowns, which scale
+    as n0 v0^-3 F(V/v0) at fixed n, is +zeta/2 div_V(V .), i.e. -zeta/2 times the drift moments
+    D of 3.7 (at first order the shift -zeta*/2 on every row)."""
     n_host = max((len(a) + 1 for a, _ in host_vectors.values()), default=2)
     mom = collision_moments(N, mu, tau0, alpha0, host_order=n_host, **(rule or lean_rule(max(N, n_host))))
     R = _tracer_R(mom["J"], mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
+    if dry:
+        R = R - 0.5 * zeta * fokker_planck_matrices(N, float(mu / (2 * tau0)), float(mu))[0]
     G0 = tau0 / mu * tables.GRAM[0, :N]
     state = dict(mu=mu, omega=omega, tau0=tau0, theta=theta, gamma=gamma, zeta=zeta, chi0=chi0, Phi=Phi,
                  Delta_theta0=Delta_theta0, phi_Delta_phi0=phi_Delta_phi0, phi_dmu0=phi_dmu0, pstar=pstar, xi=xi,

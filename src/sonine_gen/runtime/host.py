@@ -111,15 +111,22 @@ def host_dilute(alpha, lam, order: int = 2) -> dict:
     return _result({"alpha": np.broadcast_to(alpha, s["theta"].shape), **state}, order)
 
 
+def dry_state(alpha, phi) -> dict:
+    """The host's inputs of :func:`solve` for the dry gas: zeta*, chi, n sigma^3 and
+    phi dln chi/dphi of the host scene (free of the bath; evaluated at T_ex* = 1), gamma = 0,
+    theta = 1 and Phi = n dzeta/dn / nu = zeta* (1 + phi dln chi/dphi) (zeta* ~ n chi)."""
+    s = host_d3.evaluate(alpha=alpha, phi=phi, tex=1.0)
+    zero = np.zeros_like(s["zeta"])
+    state = {k: s[k] for k in ("zeta", "chi", "n_sigma_d", "phi_dlnchi")}
+    state.update(theta=zero + 1.0, gamma=zero, Phi=s["zeta"] * (1.0 + s["phi_dlnchi"]))
+    return state
+
+
 def host_dry(alpha, phi, order: int = 2) -> dict:
     """As :func:`host` for the dry granular gas (no gas phase; homogeneous cooling state,
-    ``solve(dry=True)``): ``a_2 .. a_N``, ``c_2 .. c_N``, ``a_vec_N``, ``c_vec_N``; at N = 2
-    a* = [1 + 3 chi phi (1+alpha)^2 (2 alpha - 1)/5]/(nu_kappa* - 2 zeta*) (Garzo & Dufty 1999
-    with a2 = 0).  zeta*, chi and phi dln chi/dphi do not depend on the bath (the host scene is
-    evaluated at T_ex* = 1 for them)."""
+    ``solve(dry=True)``, :func:`dry_state`): ``a_2 .. a_N``, ``c_2 .. c_N``, ``a_vec_N``,
+    ``c_vec_N``; at N = 2 a* = [1 + 3 chi phi (1+alpha)^2 (2 alpha - 1)/5]/(nu_kappa* - 2 zeta*)
+    (Garzo & Dufty 1999 with a2 = 0)."""
     check_order(order)
-    s = host_d3.evaluate(alpha=alpha, phi=phi, tex=1.0)
-    state = {k: s[k] for k in ("zeta", "chi", "n_sigma_d", "phi_dlnchi")}
-    zero = np.zeros_like(s["zeta"])
-    state.update(theta=zero + 1.0, gamma=zero, Phi=s["zeta"] * (1.0 + s["phi_dlnchi"]))  # n dzeta/dn, zeta ~ n chi
-    return _result({"alpha": np.broadcast_to(alpha, s["zeta"].shape), **state}, order, dry=True)
+    state = dry_state(alpha, phi)
+    return _result({"alpha": np.broadcast_to(alpha, state["zeta"].shape), **state}, order, dry=True)
