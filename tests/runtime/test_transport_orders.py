@@ -178,3 +178,20 @@ def test_dry_reference_at_order_n():
     for n in (2, 3, 4):
         for k in ("D0", "DT", "D"):
             assert np.allclose(dry[f"{k}_{n}"], sus[f"{k}_{n}"], rtol=1e-6, atol=0), (k, n)
+
+
+@pytest.mark.parametrize("alpha, phi, tex", [(0.8, 0.2, 1.0), (0.5, 0.4, 10.0), (0.95, 0.05, 0.1)])
+def test_mechanically_equivalent_tracer_at_every_order(alpha, phi, tex):
+    """A tracer identical to the grains (mu = omega = 1, alpha0 = alpha) is a tagged grain:
+    D^T* = 0 and D0* = -D* at every order (4.15, Sec. VIII A).  At N >= 2 this needs the
+    host's own N-th order A, C to cancel the tracer's sources exactly, so it checks the host
+    and the tracer systems against each other.  Tolerances: rounding of the O(1) source terms
+    (tau0 + theta Delta_theta0 against mu p*) and of D0* + D*, amplified by the N-th order solves."""
+    p = dict(mu=1.0, omega=1.0, alpha=alpha, alpha0=alpha, phi=phi)
+    r = sonine_gen.evaluate(**p, tex=tex, order=6)
+    d = sonine_gen.evaluate_dry(**p, order=6)
+    for out in (r, d):
+        scale = 1.0 + abs(float(out["pstar"]))
+        for n in range(1, 7):
+            assert abs(out[f"DT_{n}"]) < 1e-12 * scale, n
+            assert abs((out[f"D0_{n}"] + out[f"D_{n}"]) / out[f"D0_{n}"]) < 1e-11, n
