@@ -91,9 +91,7 @@ chi0 = 1 and R0/R = 1 there.  Same inputs and values as tracer_dilute_d3."""
 def state_scene() -> Scene:
     """The general scene cut to its steady state and closure values (DESIGN.md, principle 4):
     the runtime and the simulation take these from generated code, never from the reference."""
-    g = general_scene()
-    outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_KEYS}
-    return Scene("state_d3", STATE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_KEYS), g.rewrites)
+    return _cut(general_scene(), "state_d3", STATE_DOC, STATE_KEYS)
 
 
 HOST_KEYS = ["theta", "gamma", "zeta", "chi", "phi_dlnchi", "Phi", "n_sigma_d", "nu_kappa", "a_star", "c_star"]
@@ -109,24 +107,27 @@ state, nu_kappa*, Phi and the second-Sonine a* (a5), c* (a6) (sonine_gen.host_di
 chi = 1 and no collisional transfer.  Same values as tracer_dilute_d3."""
 
 
-def _host(parent: Scene, name: str, doc: str, keys: list, inputs: list, extra: dict) -> Scene:
-    outs = {k: parent.outputs[k] if k in parent.outputs else parent.step(k).name for k in keys if k not in extra}
-    outs.update(extra)
-    outs = {k: outs[k] for k in keys}
-    return Scene(name, doc, [PARAMS[k] for k in inputs], parent.steps, outs, outputs.docs(keys), parent.rewrites)
+def _cut(parent: Scene, name: str, doc: str, keys: list, inputs=None, extra=None) -> Scene:
+    """``parent`` cut to the outputs ``keys`` (its outputs, or its steps of that name, or
+    ``extra`` expressions), with the inputs named in ``inputs`` (default: the parent's)."""
+    extra = extra or {}
+    outs = {k: extra[k] if k in extra else parent.outputs[k] if k in parent.outputs else parent.step(k).name
+            for k in keys}
+    ins = parent.inputs if inputs is None else [PARAMS[k] for k in inputs]
+    return Scene(name, doc, ins, parent.steps, outs, outputs.docs(keys), parent.rewrites)
 
 
 @lru_cache(maxsize=None)
 def host_scene() -> Scene:
     """The general scene cut to the host (DESIGN.md, principle 4)."""
-    return _host(general_scene(), "host_d3", HOST_DOC, HOST_KEYS, ["alpha", "phi", "tex"],
+    return _cut(general_scene(), "host_d3", HOST_DOC, HOST_KEYS, ["alpha", "phi", "tex"],
                  {"n_sigma_d": 6 * phi / sp.pi})
 
 
 @lru_cache(maxsize=None)
 def host_dilute_scene() -> Scene:
     """The dilute scene cut to the host."""
-    return _host(dilute_scene(), "host_dilute_d3", HOST_DILUTE_DOC, HOST_DILUTE_KEYS, ["alpha", "lam"], {})
+    return _cut(dilute_scene(), "host_dilute_d3", HOST_DILUTE_DOC, HOST_DILUTE_KEYS, ["alpha", "lam"])
 
 
 STATE_DRY_KEYS = ["tau0", "zeta", "chi0", "Phi", "phi_Delta_phi0", "phi_dmu0", "pstar", "xi"]
@@ -136,17 +137,12 @@ STATE_DRY_DOC = """State of the dry reference (homogeneous cooling state, d = 3)
 
 @lru_cache(maxsize=None)
 def state_dry_scene() -> Scene:
-    g = dry_scene()
-    outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_DRY_KEYS}
-    return Scene("state_dry_d3", STATE_DRY_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_DRY_KEYS), g.rewrites)
+    return _cut(dry_scene(), "state_dry_d3", STATE_DRY_DOC, STATE_DRY_KEYS)
 
 
 @lru_cache(maxsize=None)
 def state_dilute_scene() -> Scene:
-    g = dilute_scene()
-    outs = {k: g.outputs[k] if k in g.outputs else g.step(k).name for k in STATE_DILUTE_KEYS}
-    return Scene("state_dilute_d3", STATE_DILUTE_DOC, g.inputs, g.steps, outs, outputs.docs(STATE_DILUTE_KEYS),
-                 g.rewrites)
+    return _cut(dilute_scene(), "state_dilute_d3", STATE_DILUTE_DOC, STATE_DILUTE_KEYS)
 
 
 SEGREGATION_DOC = """Segregation scene: the first-Sonine segregation factor Lambda (8.3) of the general d = 3

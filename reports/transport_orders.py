@@ -20,9 +20,8 @@ from sonine_gen.runtime.evaluate import evaluate, segregation_factors
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "transport_orders.md"
 N_MAX = host.MAX_HOST_ORDER
-STATE = ("tau0", "theta", "gamma", "gamma0", "zeta", "chi0", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0",
-         "pstar", "xi")
-HOST = ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")
+STATE = higher_order.STATE_KEYS
+HOST = host.STATE_KEYS
 #: (label, inputs): light, heavy and large intruders at moderate density and inelasticity
 POINTS = [
     ("light, mu = 0.1", dict(mu=0.1, omega=0.5, alpha=0.8, alpha0=0.8, phi=0.2, tex=1.0)),

@@ -8,6 +8,7 @@ import pytest
 
 import sonine_gen
 from sonine_gen.generated import host_d3, host_dilute_d3
+from sonine_gen.runtime import host
 from sonine_gen.runtime.host import MAX_HOST_ORDER, solve
 from sonine_gen.validation.host_mp import host_orders_mp
 
@@ -46,7 +47,7 @@ def test_elastic_dilute_bath_free_is_the_hard_sphere_conductivity():
 def test_every_order_is_the_exact_engine(order):
     i = [3, 77][order % 2]
     s = host_d3.evaluate(alpha=ALPHA[i], phi=PHI[i], tex=TEX[i])
-    state = {k: float(s[k]) for k in ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")}
+    state = {k: float(s[k]) for k in host.STATE_KEYS}
     a, c = solve(order, alpha=np.float64(ALPHA[i]), **state)
     a_mp, c_mp = host_orders_mp(order, alpha=float(ALPHA[i]), **state)
     with mp.workdps(40):

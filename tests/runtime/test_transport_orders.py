@@ -17,9 +17,8 @@ from sonine_gen.runtime.evaluate import segregation_factors
 from sonine_gen.validation.higher_order_mp import transport_orders_mp
 from sonine_gen.validation.lorentz import lorentz_ratios
 
-STATE = ("tau0", "theta", "gamma", "gamma0", "zeta", "chi0", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0",
-         "pstar", "xi")
-HOST = ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")
+STATE = higher_order.STATE_KEYS
+HOST = host.STATE_KEYS
 RNG = np.random.default_rng(1515)
 POINTS = [dict(mu=float(np.exp(RNG.uniform(-3, 3))), omega=float(np.exp(RNG.uniform(-1, 1))),
                alpha=float(RNG.uniform(0.5, 1)), alpha0=float(RNG.uniform(0.5, 1)), phi=float(RNG.uniform(0.01, 0.4)),

@@ -24,8 +24,7 @@ MAX_ORDER = sonine_tables_d3.LAGUERRE.shape[0]
 
 
 def _check_order(order) -> None:
-    if not (isinstance(order, (int, np.integer)) and not isinstance(order, bool) and 1 <= order <= MAX_ORDER):
-        raise ValueError(f"order must be an integer in [1, {MAX_ORDER}], got {order!r}")
+    host.check_order(order, 1, MAX_ORDER)
 
 
 def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2):
@@ -66,13 +65,12 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict, d
     shape = out["tau0"].shape
     full = {k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in inputs.items()}
     host_state = {k: np.broadcast_to(hs[k], shape) if k in hs else np.zeros(shape)
-                  for k in ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")}
+                  for k in host.STATE_KEYS}
     if "chi" not in hs:  # dilute: chi = 1, no collisional transfer
         host_state["chi"] = np.ones(shape)
     n_host = min(order, host.MAX_HOST_ORDER)
     vectors = {n: host.solve(n, alpha=full["alpha"], **host_state, dry=dry) for n in range(2, n_host + 1)}
-    keys = ("tau0", "theta", "gamma", "gamma0", "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0",
-            "pstar", "xi")
+    keys = [k for k in higher_order.STATE_KEYS if k != "chi0"]  # chi0 = 1 where the scene lacks it
     if dry:  # no bath, no Delta_theta0 (docs/dry_reference.md)
         state = {**state, **{k: np.zeros(shape) for k in ("gamma", "gamma0", "Delta_theta0")}, "theta": np.ones(shape)}
     res = {k: np.zeros((order,) + shape) for k in ("D0", "DT", "D", "detT", "rateT")}

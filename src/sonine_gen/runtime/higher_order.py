@@ -170,6 +170,11 @@ def d0_orders(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rule) -
 
 
 
+#: the tracer's steady-state inputs of :func:`transport_orders` (outputs of the generated state scenes)
+STATE_KEYS = ("tau0", "theta", "gamma", "gamma0", "zeta", "chi0", "Phi", "Delta_theta0", "phi_Delta_phi0",
+              "phi_dmu0", "pstar", "xi")
+
+
 def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, gamma, gamma0, zeta, chi0, Phi,
                      Delta_theta0, phi_Delta_phi0, phi_dmu0, pstar, xi, phi, dry: bool = False, **rule) -> dict:
     """D0*, D^T*, D* at Sonine orders 1..N at one steady state, with the host's

@@ -21,10 +21,14 @@ from sonine_gen.generated import host_tables_d3 as tables
 MAX_HOST_ORDER = tables.COLLISION.shape[0]
 
 
-def check_order(order, lo: int = 2) -> None:
-    """ValueError unless ``order`` is an integer in [lo, MAX_HOST_ORDER]."""
-    if not (isinstance(order, (int, np.integer)) and not isinstance(order, bool) and lo <= order <= MAX_HOST_ORDER):
-        raise ValueError(f"order must be an integer in [{lo}, {MAX_HOST_ORDER}], got {order!r}")
+#: the host's steady-state inputs of :func:`solve` (outputs of the generated host scenes)
+STATE_KEYS = ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")
+
+
+def check_order(order, lo: int = 2, hi: int = MAX_HOST_ORDER) -> None:
+    """ValueError unless ``order`` is an integer in [lo, hi] (the one check of every ``order``)."""
+    if not (isinstance(order, (int, np.integer)) and not isinstance(order, bool) and lo <= order <= hi):
+        raise ValueError(f"order must be an integer in [{lo}, {hi}], got {order!r}")
 
 
 def _qpoly(table: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -96,7 +100,7 @@ def host(alpha, phi, tex, order: int = 2) -> dict:
     ``a_vec_N[..., 0]`` is ``a_N``).  Inputs broadcast; ValueError names a bad one."""
     check_order(order)
     s = host_d3.evaluate(alpha=alpha, phi=phi, tex=tex)
-    state = {k: s[k] for k in ("theta", "gamma", "zeta", "chi", "n_sigma_d", "phi_dlnchi", "Phi")}
+    state = {k: s[k] for k in STATE_KEYS}
     return _result({"alpha": np.broadcast_to(alpha, s["theta"].shape), **state}, order)
 
 

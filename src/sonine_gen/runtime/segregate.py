@@ -57,12 +57,11 @@ def _check_g(g):
 def _orders(reference: str, order: int = 2):
     """The Sonine orders of Lambda that ``reference`` offers up to ``order`` (the dry
     reference has the first only; the suspension up to the host's highest order)."""
-    from sonine_gen.runtime.host import MAX_HOST_ORDER
+    from sonine_gen.runtime.host import check_order
 
     if reference != "suspension":
         return (1,)
-    if not (isinstance(order, (int, np.integer)) and not isinstance(order, bool) and 1 <= order <= MAX_HOST_ORDER):
-        raise ValueError(f"order must be an integer in [1, {MAX_HOST_ORDER}], got {order!r}")
+    check_order(order, 1)
     return tuple(range(1, max(order, 2) + 1))
 
 
