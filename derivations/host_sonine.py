@@ -39,8 +39,8 @@ from sonine_gen.engine.moments import (
     Pair, d as d_sym, laguerre_collision_matrix, laguerre_transfer_rows, maxwell_moment, pair_moment, v2)
 
 #: largest host Sonine order of the generated tables (the exact engine's cost grows as N^7:
-#: N = 8 takes seconds, N = 12 minutes)
-N_HOST = 8
+#: N = 8 takes 2 s, N = 12 20 s)
+N_HOST = 12
 
 
 def _q_poly(entry: dict, width: int) -> list:

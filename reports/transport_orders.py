@@ -19,7 +19,7 @@ from sonine_gen.runtime import higher_order, host
 from sonine_gen.runtime.evaluate import evaluate, segregation_factors
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "transport_orders.md"
-N_MAX = host.MAX_HOST_ORDER
+N_MAX = 8  # the tables stop at 8: the steps there are <= 1e-5 (host.MAX_HOST_ORDER = 12 is available)
 STATE = higher_order.STATE_KEYS
 HOST = host.STATE_KEYS
 #: (label, inputs): light, heavy and large intruders at moderate density and inelasticity

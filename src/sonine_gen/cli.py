@@ -32,8 +32,8 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--lam", type=float, default=None,
                    help="use the dilute scene (phi -> 0 at fixed lambda of 2.20); --phi, --tex are ignored")
     e.add_argument("--order", type=int, default=2,
-                   help="Sonine order N (default 2); N > 2 adds D0_3..D0_N, DU_3..DU_N and, up to 8, "
-                        "DT_n, D_n, Lambda_n with the host at order n (general scene)")
+                   help="Sonine order N (default 2); N > 2 adds D0_n, DU_n, DT_n, D_n, "
+                        "Lambda_n for n = 3..N (N <= 12) with the host at order n")
     e.add_argument("--json", action="store_true", help="print one JSON object")
 
     s = sub.add_parser("segregation", help="segregation factor Lambda (8.3) and BNE/RBNE at one point")

@@ -33,12 +33,13 @@ def test_order_2_is_a5_a6():
 
 def test_elastic_dilute_bath_free_is_the_hard_sphere_conductivity():
     """Chapman-Cowling: [kappa]_2/[kappa]_1 = 45/44 for hard spheres; the sequence increases
-    to 1.02522 (Pekeris & Alterman 1957).  lam = 1e-14 leaves O(1e-14) of the bath."""
+    to 1.025218 (Pekeris & Alterman 1957; at N = 12 the steps are 5e-8 and shrinking).
+    lam = 1e-14 leaves O(1e-14) of the bath."""
     r = sonine_gen.host_dilute(1.0, 1e-14, order=MAX_HOST_ORDER)
     ratios = [r[f"a_{n}"] / r["a_2"] for n in range(2, MAX_HOST_ORDER + 1)]
     assert abs(ratios[1] - 45 / 44) < 1e-12
     assert all(b > a for a, b in zip(ratios, ratios[1:]))
-    assert 1.02521 < ratios[-1] < 1.02523
+    assert MAX_HOST_ORDER == 12 and abs(ratios[-1] - 1.025218) < 1e-6
     assert all(r[f"c_{n}"] == 0 for n in range(2, MAX_HOST_ORDER + 1))  # mu_k = 0 (alpha = 1, phi = 0)
     assert np.all(r[f"c_vec_{MAX_HOST_ORDER}"] == 0)
 

@@ -33,7 +33,7 @@ def test_marginal_curve_at_order_3_finds_the_zero_of_lambda_3():
     assert e["Lambda_3"][0] * e["Lambda_3"][1] < 0  # a sign change of Lambda_3 brackets the zero
 
 
-@pytest.mark.parametrize("order", [0, 9, 2.5])
+@pytest.mark.parametrize("order", [0, 13, 2.5])
 def test_bad_order_is_refused(order):
     with pytest.raises(ValueError, match="order"):
         sonine_gen.segregation(mu=8.0, omega=2.0, order=order, **P)

@@ -13,7 +13,7 @@ import sympy as sp
 import sonine_gen
 from sonine_gen.generated import host_d3, state_d3, tracer_d3
 from sonine_gen.runtime import higher_order, host
-from sonine_gen.runtime.evaluate import segregation_factors
+from sonine_gen.runtime.evaluate import MAX_ORDER, segregation_factors
 from sonine_gen.validation.higher_order_mp import transport_orders_mp
 from sonine_gen.validation.lorentz import lorentz_ratios
 
@@ -121,9 +121,10 @@ def test_evaluate_keys_at_order_n():
     for n in (3, 4):
         assert r[f"DT_{n}"] == ref["DT"][n - 1] and r[f"D_{n}"] == ref["D"][n - 1]
         assert np.isfinite(r[f"Lambda_{n}"]) and np.isfinite(r[f"Lambda_g_{n}"])
-    high = sonine_gen.evaluate(**p, order=host.MAX_HOST_ORDER + 1)
-    n = host.MAX_HOST_ORDER + 1  # D0* goes on, D^T* stops with the host's tables
-    assert f"D0_{n}" in high and f"DT_{n}" not in high and f"DT_{n - 1}" in high
+    n = host.MAX_HOST_ORDER  # the host's tables reach the tracer's highest order
+    assert n == MAX_ORDER == 12
+    high = sonine_gen.evaluate(**p, order=n)
+    assert all(f"{k}_{n}" in high for k in ("D0", "DU", "DT", "D", "Lambda", "Lambda_g"))
 
 
 def test_rates_of_the_dt_system():

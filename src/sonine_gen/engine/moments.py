@@ -215,9 +215,10 @@ def sonine(k: int, xarg) -> sp.Expr:
 
 class ExactPair:
     """The pair integrals of :func:`pair_moment` at exact rational parameters (unit densities,
-    chi0 = sbar = 1, m = T = 1, m0 = mu, T0 = tau0), with the integrand held in a sparse ring
-    over QQ (``sympy.polys.rings``), which keeps N = 8 (polynomials of degree 32 in five
-    invariants) to seconds, and the Gaussian and angular integrals at ``dps`` digits.
+    chi0 = sbar = 1, m = T = 1, m0 = mu, T0 = tau0), with the integrand held in a sparse
+    multivariate polynomial over QQ (python-flint's ``fmpq_mpoly``: C arithmetic, which keeps
+    N = 12, polynomials of degree 48 in six invariants, to seconds where SymPy's pure-Python
+    ring took minutes), and the Gaussian and angular integrals at ``dps`` digits.
 
     Exposes the dot products of V1, V2, V1' and s as ring elements (``v1sq``, ``v2sq``,
     ``v1psq``, ``v1v1p``, ``v2v1``, ``v2v1p``, ``v1s``, ``v1ps``) and the Sonine polynomials of
@@ -228,18 +229,18 @@ class ExactPair:
     coefficients (the host's matrices at all alpha from one integration)."""
 
     def __init__(self, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40):
+        import flint
         import mpmath as mp
-        from sympy.polys.domains import QQ
-        from sympy.polys.rings import ring
 
-        self.ring, r_, x_, y_, g2_, w_, q_ = ring("r,x,y,g2,w,q", QQ)
+        self._ctx = flint.fmpq_mpoly_ctx.get(("r", "x", "y", "g2", "w", "q"), "lex")
+        r_, x_, y_, g2_, w_, q_ = self._ctx.gens()
         self.dim, self.dps = dim, dps
         mu, tau0 = sp.Rational(mu), sp.Rational(tau0)
         a0, a = mu / (2 * tau0), sp.Rational(1, 2)
         A, b = a0 + a, a0 * a / (a0 + a)
-        k1, k2 = QQ.convert(a / A), QQ.convert(a0 / A)
-        q = q_ if alpha0 is None else QQ.convert((1 + sp.Rational(alpha0)) / (1 + mu))
-        self.a0q, self.aq = QQ.convert(a0), QQ.convert(a)
+        k1, k2 = _fmpq(a / A), _fmpq(a0 / A)
+        q = q_ if alpha0 is None else _fmpq((1 + sp.Rational(alpha0)) / (1 + mu))
+        self.a0q, self.aq = _fmpq(a0), _fmpq(a)
         self.w = w_
         self.v1sq = r_ + 2 * k1 * x_ + k1**2 * g2_
         self.v2sq = r_ - 2 * k2 * x_ + k2**2 * g2_
@@ -254,7 +255,8 @@ class ExactPair:
         with mp.workdps(dps):
             self.Am, self.bm, self.D = self.mpq(A), self.mpq(b), mp.mpf(dim)
             self.norm = (self.mpq(a0) / mp.pi) ** (self.D / 2) * (self.mpq(a) / mp.pi) ** (self.D / 2)
-        self._gauss, self._angrad = {}, {}
+        self._A, self._b = _fmpq(A), _fmpq(b)
+        self._weights: dict = {}
 
     def mpq(self, v):
         v = sp.Rational(v)
@@ -262,47 +264,68 @@ class ExactPair:
 
     def sonine_coeffs(self, N: int) -> list:
         """QQ coefficients of L_k^(d/2)(x), k < N, lowest power first."""
-        from sympy.polys.domains import QQ
-
         xs = sp.Symbol("xs")
-        return [[QQ.convert(c) for c in reversed(sp.Poly(sonine(k, xs).subs(d, self.dim), xs).all_coeffs())]
+        return [[_fmpq(c) for c in reversed(sp.Poly(sonine(k, xs).subs(d, self.dim), xs).all_coeffs())]
                 for k in range(N)]
 
     def horner(self, cs, X):
-        acc = self.ring(0)
+        acc = self._ctx.from_dict({})
         for c in reversed(cs):
             acc = acc * X + c
         return acc
 
-    def _gauss_G(self, m_, k, l_):  # int d^dG exp(-A G^2) r^m x^k y^l -> {(i, j): coefficient of g2^i w^j}
-        key = (m_, k, l_)
-        if key not in self._gauss:
-            mp, out = self._mp, {}
-            for i, j, n, c in _wick_terms(k, l_):
-                p = self.D / 2 + n
-                out[(i, j)] = out.get((i, j), 0) + self.mpq(c) * mp.pi ** (self.D / 2) * mp.rf(p, m_) * self.Am ** (-p - m_)
-            self._gauss[key] = out
-        return self._gauss[key]
+    def _weight(self, em, ek, el, eg, ew):
+        """int dG dg ds exp(-A G^2 - b g^2) Theta(s.g) r^em x^ek y^el g2^eg w^ew as an exact
+        rational R and a class (e, h): the integral is R pi^(e/2) b^(-h/2) times the
+        monomial-independent :meth:`_constant`.  The Gaussian over G (Wick's theorem, powers
+        A^-(d/2 + n + em)), the angular integral pi^((d-1)/2) Gamma((j+1)/2)/Gamma((j+d)/2)
+        and the radial one Omega_d Gamma((n+d)/2)/(2 b^((n+d)/2)) have Gamma functions of
+        half-integers (rational times sqrt(pi) or not) and half-integer powers of b whose
+        parities depend only on ek + ew, so the sum over Wick terms is exact."""
+        key = (em, ek, el, eg, ew)
+        if key not in self._weights:
+            D, R, cls = self.dim, _fmpq(0), None
+            for i, j, n, c in _wick_terms(ek, el):
+                n_g, j_s = 2 * (eg + i) + ew + j, ew + j
+                rf = reduce(lambda acc, t: acc * _fmpq(sp.Rational(D + 2 * n + 2 * t, 2)), range(em), _fmpq(1))
+                g1, e1 = _half_gamma(j_s + 1)
+                g2_, e2 = _half_gamma(j_s + D)
+                g3, e3 = _half_gamma(n_g + D)
+                h = (n_g + D) % 2
+                R += (_fmpq(c) * rf * self._A ** (-(n + em)) * g1 / g2_ * g3
+                      * self._b ** (-((n_g + D - h) // 2)))
+                this = (e1 - e2 + e3, h)
+                assert cls in (None, this), "parity classes of one monomial differ"
+                cls = this
+            self._weights[key] = (R, cls)
+        return self._weights[key]
 
-    def _ang_rad(self, i, j):  # angular(j) * radial(2i + j, b)
-        if (i, j) not in self._angrad:
-            mp, D, n = self._mp, self.D, 2 * i + j
-            omega_d = 2 * mp.pi ** (D / 2) / mp.gamma(D / 2)
-            self._angrad[(i, j)] = (mp.pi ** ((D - 1) / 2) * mp.gamma(mp.mpf(j + 1) / 2) / mp.gamma((j + D) / 2)
-                                    * omega_d * mp.gamma((n + D) / 2) / (2 * self.bm ** ((n + D) / 2)))
-        return self._angrad[(i, j)]
+    def _constant(self, cls):
+        """pi^(e/2) b^(-h/2) times what every monomial shares: A^(-d/2), pi^(d/2) (Gaussian),
+        pi^((d-1)/2) (angle), Omega_d/2 = pi^(d/2)/Gamma(d/2) (radius) and the norm."""
+        mp, D = self._mp, self.D
+        e, h = cls
+        return (mp.pi ** (mp.mpf(e) / 2) * self.bm ** (-mp.mpf(h) / 2) * self.Am ** (-D / 2)
+                * mp.pi ** ((3 * D - 1) / 2) / mp.gamma(D / 2) * self.norm)
 
     def integrate_q(self, F) -> dict:
         """int dV1 dV2 dsigma Theta(s.g)(s.g) f0M(V1) fM(V2) F for a ring element F, as
-        {power of q: mpf coefficient} (one entry, power 0, when q is a number)."""
+        {power of q: mpf coefficient} (one entry, power 0, when q is a number).  The sum over
+        monomials is exact (rationals per parity class); only the final products are at
+        ``dps`` digits."""
+        sums: dict = {}
+        for exps, c in (F * self.w).terms():
+            em, ek, el, eg, ew, eq = map(int, exps)
+            if (ek + el) % 2:
+                continue  # odd Gaussian moments vanish
+            R, cls = self._weight(em, ek, el, eg, ew)
+            sums[(eq, cls)] = sums.get((eq, cls), 0) + c * R
         mp = self._mp
         with mp.workdps(self.dps):
             tot: dict = {}
-            for (em, ek, el, eg, ew, eq), c in (F * self.w).items():
-                cm = mp.mpf(int(c.numerator)) / int(c.denominator)
-                for (i, j), gc in self._gauss_G(em, ek, el).items():
-                    tot[eq] = tot.get(eq, 0) + cm * gc * self._ang_rad(eg + i, ew + j)
-            return {e: v * self.norm for e, v in sorted(tot.items())}
+            for (eq, cls), v in sums.items():
+                tot[eq] = tot.get(eq, 0) + mp.mpf(int(v.p)) / int(v.q) * self._constant(cls)
+            return dict(sorted(tot.items()))
 
     def integrate(self, F):
         """The moment of :meth:`integrate_q` at a numeric q (mpf)."""
@@ -330,12 +353,28 @@ class ExactPair:
             for l_ in range(N):
                 tot: dict = {}
                 for j, c in enumerate(coeffs[l_]):
-                    cj = self.mpq(sp.Rational(c.numerator, c.denominator) * sp.Rational(scale) ** j)
+                    cj = self.mpq(sp.Rational(int(c.p), int(c.q)) * sp.Rational(int(scale.p), int(scale.q)) ** j)
                     for e, v in powers[j].items():
                         tot[e] = tot.get(e, 0) + cj * v
                 row.append(tot)
             out.append(row)
         return out
+
+
+def _fmpq(v):
+    """A SymPy rational (or int) as python-flint's exact rational."""
+    import flint
+
+    v = sp.Rational(v)
+    return flint.fmpq(int(v.p), int(v.q))
+
+
+def _half_gamma(m: int):
+    """Gamma(m/2) for an integer m >= 1 as (rational, e) with Gamma(m/2) = rational * sqrt(pi)^e."""
+    if m % 2 == 0:
+        return _fmpq(sp.factorial(m // 2 - 1)), 0
+    k = (m - 1) // 2  # Gamma(k + 1/2) = (2k)! sqrt(pi) / (4^k k!)
+    return _fmpq(sp.factorial(2 * k) / (4**k * sp.factorial(k))), 1
 
 
 def _collision_tests(P: ExactPair, N: int, partner: str) -> list:
@@ -380,10 +419,8 @@ def laguerre_transfer_rows(N: int, mu, tau0, alpha0, host_weight, *, dim: int = 
     x2^j (rationals), x2 = m V2^2/2T; unit densities, chi0 = sbar = 1 (multiply by
     n0 n chi0 sbar^d).  Q = x2 - d/2 is T d ln fM/dT (3.11), Q = 1 gives K0[fM] (3.13).
     An mpmath vector, or with ``alpha0=None`` a list of {power of q: coefficient}."""
-    from sympy.polys.domains import QQ
-
     P = ExactPair(mu, tau0, alpha0, dim=dim, dps=dps)
-    Q = P.horner([QQ.convert(sp.Rational(c)) for c in host_weight], P.aq * P.v2sq)
+    Q = P.horner([_fmpq(c) for c in host_weight], P.aq * P.v2sq)
     out = []
     for cs in P.sonine_coeffs(N):
         F = Q * (P.horner(cs, P.a0q * P.v1sq) * P.v1s - P.horner(cs, P.a0q * P.v1psq) * P.v1ps)
