@@ -37,3 +37,40 @@ def test_marginal_curve_at_order_3_finds_the_zero_of_lambda_3():
 def test_bad_order_is_refused(order):
     with pytest.raises(ValueError, match="order"):
         sonine_gen.segregation(mu=8.0, omega=2.0, order=order, **P)
+
+
+def test_continued_curve_is_the_curve_searched_at_that_order():
+    """continue_curve (secant from the second-order zeros) against marginal_curve searching
+    the whole grid at order 3, Fig. 17's plane: every valid zero of the search is found, to
+    1e-12 in m0/m (both converge to rounding), and everything continued is a zero the search
+    finds too.  Invalid zeros hugging a pole may be lost by the continuation (documented)."""
+    from sonine_gen.runtime.segregate import continue_curve
+
+    kw = dict(alpha=0.7, alpha0=0.7, phi=0.2, tex=0.1, g=-1.0, n_mu=40)
+    two = sonine_gen.marginal_curve([2.0, 3.0], order=2, **kw)
+    searched = sonine_gen.marginal_curve([2.0, 3.0], order=3, **kw)
+    cont = continue_curve(two, 3)
+    assert cont.params["order"] == 3 and searched.zeros[:, 4].sum() >= 2
+    def near(row, rows):
+        same = rows[rows[:, 1] == row[1], 2]
+        return len(same) and np.min(np.abs(same / row[2] - 1)) < 1e-12
+    assert all(near(z, cont.zeros) for z in searched.zeros if z[4])
+    assert all(near(z, searched.zeros) for z in cont.zeros)
+    with pytest.raises(ValueError, match="order"):
+        continue_curve(two, 2)
+    dry = sonine_gen.marginal_curve([2.0], alpha=0.7, alpha0=0.7, phi=0.2, g=-1.0, n_mu=20, reference="dry")
+    with pytest.raises(ValueError, match="suspension"):
+        continue_curve(dry, 3)
+
+
+def test_elastic_d_over_d0_does_not_depend_on_the_order():
+    """alpha = alpha0 = 1: the grad-n source of the D* equation is a state factor times that of
+    D0* (Phi = 0), so D*/D0* is the same at every order and the |g*| -> oo boundary
+    D0* + D* = 0 of Fig. 15 does not move with the order (docs/convergence.md); with
+    alpha0 != 1 it does."""
+    kw = dict(mu=np.array([0.3, 3.0, 20.0]), omega=np.array([0.8, 1.7, 3.5]), phi=0.2, tex=0.1, order=4)
+    e = sonine_gen.evaluate(alpha=1.0, alpha0=1.0, **kw)
+    ratios = np.array([e[f"D_{n}"] / e[f"D0_{n}"] for n in range(1, 5)])
+    assert np.max(np.abs(ratios / ratios[0] - 1)) < 1e-12
+    i = sonine_gen.evaluate(alpha=1.0, alpha0=0.8, **kw)
+    assert np.min(np.abs(i["D_1"] / i["D0_1"] / (i["D_4"] / i["D0_4"]) - 1)) > 1e-6  # 6e-6 at m0/m = 20

@@ -31,7 +31,7 @@ def save(fig, path, dpi=110) -> list[Path]:
     return out
 
 
-def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole_color="0.45"):
+def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole_color="0.45", lw=1.6, alpha=1.0):
     """Draw the branches of a :class:`sonine_gen.runtime.segregate.MarginalCurve` on ``ax``
     (sigma0/sigma horizontal, m0/m vertical, log scale): where Lambda is meaningful in
     ``style``, where it is in doubt (``valid`` = 0: near the resonance, relax_ratio < 1, or
@@ -46,16 +46,16 @@ def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole
         # reaching to the neighbouring valid points so that the two styles join
         doubt = ~ok
         dotted = doubt | np.r_[doubt[1:], False] | np.r_[False, doubt[:-1]]
-        ax.plot(o, np.where(ok, m, np.nan), style, color=color, lw=1.6, label=label if first else None)
-        ax.plot(o, np.where(dotted, m, np.nan), ":", color=color, lw=1.0)
+        ax.plot(o, np.where(ok, m, np.nan), style, color=color, lw=lw, alpha=alpha, label=label if first else None)
+        ax.plot(o, np.where(dotted, m, np.nan), ":", color=color, lw=min(lw, 1.0), alpha=alpha)
         first = False
     if poles and curve.poles:
         for cause, marker in (("resonance", "x"), ("determinant", "+")):
             pts = [(o, m) for o, m, c in curve.poles if c == cause]
             if pts:
-                ref = curve.params["reference"]
+                ref, n = curve.params["reference"], curve.params["order"]
                 ax.plot(*zip(*pts), marker, color=pole_color, ms=4, ls="none",
-                        label=f"pole of Λ, {ref} ({'Δθ,0 resonance' if cause == 'resonance' else 'D^T* denominator'})")
+                        label=f"pole of Λ[{n}], {ref} ({'Δθ,0 resonance' if cause == 'resonance' else 'D^T* denominator'})")
     ax.set_yscale("log")
     ax.set_xlabel(r"$\sigma_0/\sigma$")
     ax.set_ylabel(r"$m_0/m$")

@@ -199,6 +199,66 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     return MarginalCurve(zeros, sorted(poles), params, unconfirmed=int((~is_zero).sum()))
 
 
+def continue_curve(curve: MarginalCurve, order: int, *, iterations: int = 20) -> MarginalCurve:
+    """The suspension's marginal curve (and D^T* poles) at Sonine order ``order``, followed
+    from ``curve`` (the same parameters at a lower order, typically 2): at fixed sigma0/sigma
+    every zero of Lambda and every zero of the D^T* determinant is continued by the secant
+    method in ln m0/m from the lower order's point, to a step <= 1e-12, and each zero is
+    confirmed as a zero of 8.4 (``ZERO_TOL``).  The resonance poles (relax_ratio = 1) do not
+    depend on the order and are kept.  Costs a few N-th order evaluations per point of the
+    curve instead of the whole grid of :func:`marginal_curve`, but finds only what the lower
+    order has: branches that open at ``order`` alone are missed (where the orders differ by
+    a few per cent, as on the planes of Figs. 13-17, docs/convergence.md, there are none).
+    A point whose continuation does not converge, or jumps by more than 0.5 in ln m0/m,
+    counts as ``unconfirmed``."""
+    p = dict(curve.params)
+    if p["reference"] != "suspension":
+        raise ValueError("continue_curve follows the suspension's curves only (the dry reference has order 1)")
+    check = _orders("suspension", order)
+    if order <= p["order"]:
+        raise ValueError(f"order must exceed the curve's order {p['order']} (at most {max(check)}), got {order}")
+
+    def at(om, x):
+        out = evaluate(np.exp(x), om, p["alpha"], p["alpha0"], p["phi"], p["tex"], order=order)
+        return out, combine(out, p["g"], order)[0]
+
+    z = curve.zeros
+    om, x, ok = _secant(lambda o, x_: at(o, x_)[1], z[:, 1], np.log(z[:, 2]), iterations)
+    out, _ = at(om, x)
+    lam, res = combine(out, p["g"], order)
+    ok &= (np.isfinite(res) & (res <= ZERO_TOL)) | _negligible(out, p["g"], order)
+    zeros = np.c_[z[:, 0], om, np.exp(x), res, _valid(out, p["g"], order)][ok]
+    det = [(o, m) for o, m, c in curve.poles if c == "determinant"]
+    poles = [pole for pole in curve.poles if pole[2] != "determinant"]
+    if det:
+        po, pm = np.array(det).T
+        po, px, pok = _secant(lambda o, x_: at(o, x_)[0][f"detT_{order}"], po, np.log(pm), iterations)
+        poles += [(float(o), float(np.exp(m)), "determinant") for o, m in zip(po[pok], px[pok])]
+    p["order"] = order
+    return MarginalCurve(zeros, sorted(poles), p, unconfirmed=int((~ok).sum()) + int(len(det) and (~pok).sum()))
+
+
+def _secant(fun, om, x, iterations, h=1e-4, tol=1e-12, jump=0.5, cap=0.05):
+    """Zeros of ``fun(omega, x)`` near ``x`` for every entry at once (secant in x, steps
+    capped at ``cap`` so that it does not leap to a neighbouring zero, only the unfinished
+    entries evaluated): (omega, x, converged)."""
+    om, x0 = np.asarray(om, float), np.asarray(x, float)
+    x1 = x0 + h
+    f0, f1 = fun(om, x0), fun(om, x1)
+    active = np.ones(x0.shape, bool)
+    for _ in range(iterations):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(f1 != f0, -f1 * (x1 - x0) / (f1 - f0), 0.0)
+        step = np.clip(np.where(active & np.isfinite(step), step, 0.0), -cap, cap)
+        x0, f0, x1 = x1.copy(), f1.copy(), x1 + step
+        active &= np.abs(step) > tol
+        if not active.any():
+            break
+        f1 = f1.copy()
+        f1[active] = fun(om[active], x1[active])
+    return om, x1, ~active & (np.abs(x1 - np.asarray(x, float)) < jump)
+
+
 def _valid(out: dict, g, order: int | None = None) -> np.ndarray:
     """Where Lambda at g* is meaningful: :func:`sonine_gen.validity` for the suspension; for
     the dry mixture its D^T* conditions with nu1* - zeta* in place of detT_1.  For
