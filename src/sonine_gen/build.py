@@ -3,8 +3,8 @@
 Run by `make` (``python -m sonine_gen.build``).  The driver that joins the two sides: it
 imports the physics (``derivations``) and the engine's printers, nothing else.  Output is
 byte-for-byte reproducible: SymPy iterates sets in hash order, so the script re-executes
-itself with PYTHONHASHSEED=0 unless a seed is set explicitly (the determinism test sets two
-different ones and compares); files are written atomically and only when their content changes.
+itself with PYTHONHASHSEED=0 unless a seed is set explicitly (the determinism test builds
+with seed 1 and compares with the committed files); files are written atomically and only when their content changes.
 """
 
 from __future__ import annotations

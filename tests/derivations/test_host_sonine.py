@@ -56,3 +56,28 @@ def test_tables_are_the_exact_engine_at_numeric_alpha():
                 assert abs(k1v - k1n[k]) < mp.mpf(10) ** -35
         # momentum is conserved: the L_0 row of the linearised operator vanishes at every q
         assert all(abs(c) < mp.mpf(10) ** -35 for l_ in range(n) for c in L[0][l_])
+
+
+@pytest.mark.parametrize("dim, second, limit, tol", [(3, sp.Rational(45, 44), 1.025218, 2e-6),
+                                                     (2, None, 1.0297, 1e-4)])
+def test_order_n_in_general_d_is_the_hard_particle_conductivity(dim, second, limit, tol):
+    """The host's collision tables at order N in d = 2 and 3 (elastic, dilute, no bath: the
+    A equation is Lhat/sqrt(2) a = G e_1): a_N/a_2 is the Sonine sequence of the hard-particle
+    thermal conductivity.  d = 3: 45/44 (Chapman-Cowling) towards 1.025218 (Pekeris-Alterman);
+    d = 2: at N = 8 1.0297, the hard-disk factor of Gass (J. Chem. Phys. 54, 1898 (1971); the
+    engine's first correction there is 39/38, which has no independent source here).  The steps
+    shrink monotonically."""
+    N = 8
+    L = host_sonine.collision_table(N, dim=dim, dps=40)
+    with mp.workdps(40):
+        M = [[sum(L[k][l]) for l in range(N)] for k in range(N)]  # q = 1: the sum of the q-powers
+        a = []
+        for n in range(2, N + 1):
+            A = mp.matrix([[M[k][l] for l in range(1, n)] for k in range(1, n)])
+            a.append(mp.lu_solve(A, mp.matrix([1] + [0] * (n - 2)))[0])
+        r = [x / a[0] for x in a]
+        if second is not None:
+            assert abs(r[1] - mp.mpf(second.p) / second.q) < mp.mpf(10) ** -35
+        steps = [y - x for x, y in zip(r, r[1:])]
+        assert all(s > 0 for s in steps) and all(t < s for s, t in zip(steps[1:], steps[2:]))
+        assert abs(r[-1] - limit) < tol

@@ -50,22 +50,14 @@ def test_header_names_the_producer(name):
 
 
 def test_regeneration_is_deterministic_and_matches_committed(tmp_path):
-    """Two builds with hash seeds 1 and 2 (set explicitly, so the build keeps them; the two run
-    side by side on the two cores) equal each other and the committed files, which `make`
-    writes with the default seed 0."""
-    runs = []
-    for seed in (1, 2):
-        out = tmp_path / f"seed{seed}"
-        runs.append((out, subprocess.Popen([sys.executable, "-m", "sonine_gen.build", "--out", str(out)],
-                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                           env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": str(seed)})))
-    for out, proc in runs:
-        _, err = proc.communicate()
-        assert proc.returncode == 0, err
-    outs = [out for out, _ in runs]
-    names = sorted(p.name for p in outs[0].iterdir())
+    """A build with hash seed 1 (set explicitly, so the build keeps it) equals the committed
+    files, which `make` writes with seed 0 (and `make test` rewrites and diffs before the
+    suite runs): two seeds, one output.  One build, not two, to spare the suite's two cores."""
+    out = tmp_path / "seed1"
+    res = subprocess.run([sys.executable, "-m", "sonine_gen.build", "--out", str(out)], capture_output=True,
+                         text=True, env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": "1"})
+    assert res.returncode == 0, res.stderr
+    names = sorted(p.name for p in out.iterdir())
     assert names == sorted(p.name for p in GEN.iterdir() if p.suffix in (".py", ".tex", ".c"))
-    match, mismatch, errors = filecmp.cmpfiles(outs[0], outs[1], names, shallow=False)
-    assert not mismatch and not errors
-    match, mismatch, errors = filecmp.cmpfiles(outs[0], GEN, names, shallow=False)
+    match, mismatch, errors = filecmp.cmpfiles(out, GEN, names, shallow=False)
     assert not mismatch and not errors, f"generated/ is stale: {mismatch}"
