@@ -70,17 +70,19 @@ def test_lorentz_limit_is_the_exact_lorentz_gas():
     Gamma-function matrix of the exact Lorentz operator (validation/lorentz.py), which shares
     nothing with it; their difference is the O(mu) correction.  The float runtime at mu = 1e-6
     agrees to O(mu), and the sequences decrease (D^T*) and increase (D0*) towards the exact
-    16/(9 pi) and 32/(9 pi)."""
-    N = 6
+    16/(9 pi) and 32/(9 pi).  Every order to the tables' highest, 12."""
+    N = MAX_ORDER
     zero_host = dict(theta=1, gamma=0, zeta=0, chi=1, n_sigma_d=0, phi_dlnchi=0, Phi=0)
     st = dict(tau0=1, theta=1, gamma=0, gamma0=0, zeta=0, chi0=1, Phi=0, Delta_theta0=0, phi_Delta_phi0=0,
               phi_dmu0=0, pstar=1, xi=1)
     m = transport_orders_mp(N, zero_host, mu=sp.Rational(1, 10**15), omega=1, alpha=1, alpha0=1, phi=0, **st)
-    exact = lorentz_ratios(8)
+    exact = lorentz_ratios(N)
     with mp.workdps(40):
         for n in range(N):
             assert abs(m["DT"][n] / m["DT"][0] / exact["DT"][n] - 1) < 1e-14
             assert abs(m["D0"][n] / m["D0"][0] / exact["D0"][n] - 1) < 1e-14
+        dt_x = [m["DT"][n] / m["DT"][0] for n in range(N)]
+        assert all(b < a for a, b in zip(dt_x, dt_x[1:])) and dt_x[-1] > 16 / (9 * mp.pi)
     r = sonine_gen.evaluate_dilute(mu=1e-6, omega=1.0, alpha=1.0, alpha0=1.0, lam=1e-30, order=8)
     dt = [float(r[f"DT_{n}"] / r["DT_1"]) for n in range(1, 9)]
     d0 = [float(r[f"D0_{n}"] / r["D0_1"]) for n in range(1, 9)]

@@ -14,15 +14,50 @@ from sonine_gen.engine.moments import (
 def fokker_planck_mp(N: int, a0, m0, dps: int = 40):
     """Drift D_kl = int f0M L_l V . V.d(L_k V) and diffusion F_kl = -(1/m0) int f0M L_l V .
     Laplacian(L_k V) (multiply by T_ex), per unit density, d = 3, x = a0 V^2, as mpmath
-    matrices: the direct a0-dependent form, not the runtime's scaled tables."""
+    matrices: the direct a0-dependent form, not the runtime's scaled tables.  With h = L_k in
+    powers of v2 = V^2, V.d(h V) = (2 v2 h' + h) V and Lap(h V) = (10 h' + 4 v2 h'') V; every
+    entry is exact (polynomials in v2 with rational coefficients and the Gaussian moments
+    <v2^j> = (2j + 1)!!/(2 a0)^j)."""
+    from fractions import Fraction
+
+    a0, m0 = Fraction(str(sp.Rational(a0))), Fraction(str(sp.Rational(m0)))
+
+    def lag(k):  # L_k^(3/2)(a0 v2) as coefficients of v2^j
+        return [Fraction(str(sp.Rational((-1) ** j * sp.binomial(k + sp.Rational(3, 2), k - j) / sp.factorial(j))))
+                * a0**j for j in range(k + 1)]
+
+    def der(c):
+        return [j * c[j] for j in range(1, len(c))]
+
+    def mul(a, b):
+        out = [Fraction(0)] * (len(a) + len(b) - 1)
+        for i, x in enumerate(a):
+            for j, y in enumerate(b):
+                out[i + j] += x * y
+        return out
+
+    def moment(c):  # <sum_j c_j v2^j v2> over the Maxwellian exp(-a0 V^2)
+        tot, dbl = Fraction(0), Fraction(1)
+        for j in range(len(c) + 1):
+            if j:
+                dbl *= (2 * j + 1)
+                tot += c[j - 1] * dbl / (2 * a0) ** j
+        return tot
+
+    L = [lag(k) for k in range(N)]
     D, F = mp.matrix(N, N), mp.matrix(N, N)
-    for k in range(N):
-        h = sonine(k, a0 * v2).subs(d_sym, 3)
-        hp, hpp = sp.diff(h, v2), sp.diff(h, v2, 2)
-        for l_ in range(N):
-            p = sonine(l_, a0 * v2).subs(d_sym, 3)
-            D[k, l_] = mp.mpf(sp.N(maxwell_moment(p * (2 * v2 * hp + h) * v2, a0).subs(d_sym, 3), dps + 10))
-            F[k, l_] = -mp.mpf(sp.N(maxwell_moment(p * (10 * hp + 4 * v2 * hpp) * v2, a0).subs(d_sym, 3) / m0, dps + 10))
+    with mp.workdps(dps):
+        for k in range(N):
+            hp = der(L[k])
+            hpp = der(hp)
+            drift = [a + b for a, b in zip([0] + [2 * x for x in hp] + [0], L[k] + [0])]  # 2 v2 h' + h
+            lap = [10 * x for x in hp] + [0]
+            for j, x in enumerate(hpp):
+                lap[j + 1] += 4 * x
+            for l_ in range(N):
+                d_kl, f_kl = moment(mul(L[l_], drift)), -moment(mul(L[l_], lap)) / m0
+                D[k, l_] = mp.mpf(d_kl.numerator) / d_kl.denominator
+                F[k, l_] = mp.mpf(f_kl.numerator) / f_kl.denominator
     return D, F
 
 
@@ -61,13 +96,13 @@ def transport_orders_mp(N: int, host_state: dict, *, mu, omega, alpha, alpha0, t
     """40-digit reference of :func:`sonine_gen.runtime.higher_order.transport_orders` with the
     host at the same order: every matrix element from the exact engine (tracer and host
     perturbed, the transfer rows), the Fokker-Planck moments direct, the host vectors of
-    :func:`sonine_gen.validation.host_mp.host_orders_mp` (``host_state``: its inputs), the
+    :func:`sonine_gen.validation.host_mp.host_all_orders_mp` (``host_state``: its inputs), the
     same assembly (``transport_from_moments``) on mpmath numbers.  Inputs are taken as exact
     binary values of the floats (or rationals)."""
     import numpy as np
 
     from sonine_gen.runtime.higher_order import transport_from_moments
-    from sonine_gen.validation.host_mp import _gram, host_orders_mp
+    from sonine_gen.validation.host_mp import _gram, host_all_orders_mp
 
     q = {k: sp.Rational(v) for k, v in dict(mu=mu, tau0=tau0, alpha0=alpha0).items()}
     with mp.workdps(dps):
@@ -89,8 +124,6 @@ def transport_orders_mp(N: int, host_state: dict, *, mu, omega, alpha, alpha0, t
         sbar = (1 + f["omega"]) / 2
         R = f["gamma0"] * (arr(D) + arr(F) / f["theta"]) - f["chi0"] * sbar**2 * J / mp.sqrt(2)
         G0 = np.array([f["tau0"] / f["mu"] * _gram(k) for k in range(N)], dtype=object)
-        hv = {}
-        for n in range(2, N + 1):
-            a, c = host_orders_mp(n, alpha=alpha, dps=dps, **host_state)
-            hv[n] = (np.array(a, dtype=object), np.array(c, dtype=object))
+        hv = {n: (np.array(a, dtype=object), np.array(c, dtype=object))
+              for n, (a, c) in host_all_orders_mp(N, alpha=alpha, dps=dps, **host_state).items()}
         return transport_from_moments(mom, R, G0, hv, f, solve=_mp_solve, sqrt2=mp.sqrt(2), six_over_pi=6 / mp.pi)
