@@ -56,11 +56,13 @@ maps: generated
 limits: generated
 	$(PY) -m reports.limits_table
 
-# N-th Sonine convergence table and chart (docs/convergence.md), about 2 minutes
+# N-th Sonine convergence: D0* table and chart, the Figs. 13-17 marginal curves at order 4 and their
+# shifts (docs/convergence.md, docs/figures/fig13-17_orders.csv), then transport-orders; about 25 minutes
 convergence: generated
 	$(PY) -m reports.convergence
+	$(PY) -m reports.transport_orders
 
-# D^T*, D*, Lambda at Sonine orders 1..8, tracer and host orders separately -> docs/transport_orders.md (~2 min)
+# D^T*, D*, Lambda at Sonine orders 1..8, tracer and host orders separately -> docs/transport_orders.md (~6 min)
 transport-orders: generated
 	$(PY) -m reports.transport_orders
 

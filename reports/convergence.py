@@ -1,4 +1,5 @@
-"""Convergence of the Sonine expansion of D0* with the order N (written by `make convergence`).
+"""Convergence of the Sonine expansion with the order N (written by `make convergence`): D0*,
+and the marginal curves of Figs. 13-17 (reports/marginal_orders.py).
 
 Parameter points of the paper's Figs. 9-12 (d = 3, alpha = 0.9, phi = 0.2, T_ex* = 1;
 (mu, omega) = (8, 2), (0.5, 0.5^(1/3)), (10, 5), (0.5, 0.5); several alpha0), plus the
@@ -105,7 +106,19 @@ def main() -> int:
     out = ROOT / "docs"
     write_csv(out / "convergence.csv", ["case", "mu", "omega", "alpha0"] + [f"D0_{n}" for n in range(1, N_MAX + 1)],
               ([r[0]] + [f"{x:.12g}" for x in r[1:]] for r in rows))
-    (out / "convergence.md").write_text("\n".join(md_lines(rows)))
+    from reports import marginal_orders
+
+    np.seterr(divide="ignore", invalid="ignore")  # the curve tracers step onto poles (inf there)
+    lines = md_lines(rows) + [
+        "## D^T*, D* and Λ at orders 1–8",
+        "",
+        "The tracer's and the host's orders separately, the paper's systems of Figs. 1–4 and 9–12 (table and",
+        "chart), the box points where order 8 has not converged, and the meaning of the D^T* rate at order N:",
+        "[transport_orders.md](transport_orders.md) (`make transport-orders`, also run by `make convergence`).",
+        "",
+        *marginal_orders.section(marginal_orders.compute()),
+    ]
+    (out / "convergence.md").write_text("\n".join(lines))
     chart(rows, out / "figures" / "convergence_D0.png")
     print(f"wrote {out / 'convergence.md'}")
     return 0

@@ -131,6 +131,14 @@ def figs_9_12(plt):
 
 # ----------------------------------------------------------------------- Figs. 13-17
 def figs_13_17(plt):
+    """Figs. 13-17: Lambda[1] = 0 of the suspension and the dry mixture (the paper's curves),
+    with the suspension's Lambda[2] = 0 and Lambda[N] = 0 at the converged order of
+    reports/marginal_orders.py (its CSV, computed by `make convergence`, or here if missing),
+    and the poles of each order."""
+    from reports import marginal_orders
+
+    orders = marginal_orders.load()
+    n_conv = marginal_orders.N_CONV
     rows = []
     for fig_no, (alpha, phis, g) in tqdm(PHASE.items(), desc="phase diagrams", unit="fig"):
         fig, ax = plt.subplots(figsize=(6, 4.6))
@@ -138,8 +146,13 @@ def figs_13_17(plt):
             sus = marginal_curve(OMEGA, alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX, g=g, mu_range=MU_RANGE)
             dry = marginal_curve(OMEGA, alpha=alpha, alpha0=alpha, phi=phi, g=g, reference="dry", mu_range=MU_RANGE)
             tag = f", φ = {phi}" if len(phis) > 1 else ""
-            draw_marginal(ax, sus, "-", color, label=f"suspension{tag}", poles=phi == phis[-1])
-            draw_marginal(ax, dry, "--", color, label=f"dry (no gas phase){tag}", poles=phi == phis[-1],
+            last = phi == phis[-1]
+            draw_marginal(ax, orders[(fig_no, phi)][n_conv], "-", color, label=f"suspension, Λ[{n_conv}]{tag}",
+                          poles=last, pole_color="C1", lw=4.0, alpha=0.3, pole_ms=6, pole_zorder=5)
+            draw_marginal(ax, sus, "-", color, label=f"suspension, Λ[1]{tag}", poles=last)
+            draw_marginal(ax, orders[(fig_no, phi)][2], "-.", color, label=f"suspension, Λ[2]{tag}", poles=last,
+                          pole_color="C2", lw=1.0, pole_ms=2.5, pole_zorder=2)
+            draw_marginal(ax, dry, "--", color, label=f"dry (no gas phase), Λ[1]{tag}", poles=last,
                           pole_color="0.75")
             for ref, c in (("suspension", sus), ("dry", dry)):
                 rows += [[fig_no, ref, phi, "zero", int(b), o, m, r, int(v), ""] for b, o, m, r, v in c.zeros]
@@ -147,11 +160,12 @@ def figs_13_17(plt):
         gtxt = {0.0: r"|g^*|\to 0", -np.inf: r"|g^*|\to\infty"}.get(g, f"g^* = {g:g}")
         phitxt = ", ".join(str(p) for p in phis)
         ax.set_title(f"Fig. {fig_no}: d = 3, $\\alpha=\\alpha_0={alpha}$, φ = {phitxt}, $T_{{ex}}^*={PHASE_TEX}$, ${gtxt}$\n"
-                     "Λ[1] = 0: suspension solid, dry dashed; markers: poles of Λ (not marginal)", fontsize=8)
+                     f"Λ[k] = 0: suspension k = 1 solid, 2 dash-dot, {n_conv} wide; dry k = 1 dashed; "
+                     "markers: poles", fontsize=8)
         ax.set_xlim(OMEGA[0], OMEGA[-1])
         ax.set_ylim(*MU_RANGE)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6.5, loc="upper left")
+        ax.legend(fontsize=5.5, loc="upper left")
         fig.tight_layout()
         save(fig, OUT / f"fig{fig_no}_phase")
         plt.close(fig)

@@ -1,7 +1,7 @@
 """D^T*, D* and Lambda at Sonine orders 1..8, with the tracer's and the host's orders varied
 separately, at representative points of the paper's systems -> docs/transport_orders.md.
 
-Run: ``python -m reports.transport_orders`` (about a minute).  The host's order enters D^T*
+Run: ``python -m reports.transport_orders`` (``make convergence`` runs it; about 6 minutes).  The host's order enters D^T*
 and D* only through J0[f0, A] and J0[f0, C] (3.6, 3.8), so "host at 2" is the tracer's
 N-th order with the paper's a*, c*, and "tracer at 2" is the paper's tracer system with the
 host's N-th order a_vec, c_vec.
@@ -19,6 +19,7 @@ from sonine_gen.runtime import higher_order, host
 from sonine_gen.runtime.evaluate import evaluate, segregation_factors
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "transport_orders.md"
+CHART = OUT.parent / "figures" / "transport_orders_paper.png"
 N_MAX = 8  # the tables stop at 8: the steps there are <= 1e-5 (host.MAX_HOST_ORDER = 12 is available)
 STATE = higher_order.STATE_KEYS
 HOST = host.STATE_KEYS
@@ -63,16 +64,19 @@ def paper_systems_section() -> list[str]:
     systems = sorted({s for v in FIG9_12_SYSTEMS.values() for s in v})
     curves += [(f"Figs. 9-12, ({mu:g}, {om:.3g}), alpha0 (alpha = {FIG9_12['alpha']})", dict(
         mu=mu, omega=om, alpha0=a, **FIG9_12)) for mu, om in systems]
-    rows = []
+    rows, errs = [], []
     for label, p in curves:
         v = evaluate(**p, order=N_PAPER)
         for key in ("DT", "D", "Lambda"):
             e1, e2 = _relative(v, key, 1), _relative(v, key, 2)
+            errs.append((label, key, e1, e2))
             rows.append([label, key, f"{e1.max():.2%}", f"{e2.max():.2%}", f"{a[e2.argmax()]:.2f}",
                          ">10 %" if e2.max() > 0.1 else (">1 %" if e2.max() > 0.01 else "")])
+    paper_chart(a, errs, CHART)
     out = ["## The paper's systems: how far the first and second Sonine are from order 6", "",
            f"Largest |X[k]/X[{N_PAPER}] - 1| along each curve (11 points in [0.5, 1]), host at the tracer's order.", "",
-           *table(["curve", "X", "k = 1", "k = 2", "at", "mark"], rows), ""]
+           *table(["curve", "X", "k = 1", "k = 2", "at", "mark"], rows), "",
+           f"![first and second Sonine against order {N_PAPER}](figures/{CHART.name})", ""]
     om, mu = np.linspace(OMEGA[0], OMEGA[-1], 8), np.geomspace(*MU_RANGE, 12)
     O, M = np.meshgrid(om, mu, indexing="ij")
     rows = []
@@ -92,6 +96,31 @@ def paper_systems_section() -> list[str]:
                   f"`validity(order={N_PAPER})` holds; for g* = -inf the sign is that of -Lambda_g. 'other sign': the",
                   "second Sonine puts the point on the other side of a BNE/RBNE boundary.", "",
                   *table(["Fig.", "alpha", "phi", "g*", "valid points", "> 1 %", "> 10 %", "other sign"], rows), ""]
+
+
+def paper_chart(a, errs, path: Path):
+    """|X[k]/X[N_PAPER] - 1| against alpha (Figs. 1-4) or alpha0 (Figs. 9-12), k = 1 dashed,
+    k = 2 solid, one panel per X, with the 1 % and 10 % marks."""
+    from sonine_gen.runtime.figures import pyplot, save
+
+    plt = pyplot()
+    keys = ("DT", "D", "Lambda")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    labels = list(dict.fromkeys(e[0] for e in errs))
+    for (label, key, e1, e2) in errs:
+        ax, c = axes[keys.index(key)], f"C{labels.index(label)}"
+        ax.semilogy(a, np.maximum(e2, 1e-9), "-o", color=c, ms=3, label=label.replace("alpha0", "α0").replace("alpha", "α"))
+        ax.semilogy(a, np.maximum(e1, 1e-9), "--", color=c)
+    for ax, key in zip(axes, keys):
+        for level in (0.01, 0.1):
+            ax.axhline(level, color="0.5", lw=0.8, ls=":")
+        ax.set_title(f"|{key}[k]/{key}[{N_PAPER}] − 1|: k = 2 solid, k = 1 dashed", fontsize=9)
+        ax.set_xlabel("α (Figs. 1–4) or α0 (Figs. 9–12)")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=6)
+    fig.tight_layout()
+    save(fig, path.with_suffix(""))
+    plt.close(fig)
 
 
 def sonine_validity(v: dict):
@@ -135,6 +164,35 @@ def rate_section(n_box: int = 20000, n_each: int = 12, order: int = 6) -> list[s
             "not (it is (-1)^(number of negative rates) and flips where detT_1 is far from 0)."]
 
 
+def unconverged_section(n_box: int = 60, order: int = 8, bound: float = 1e-4) -> list[str]:
+    """Where even order ``order`` has not converged: seeded box points (the box of
+    :func:`rate_section`) at which the last step |X[order] - X[order-1]| exceeds ``bound``
+    relative to |X[order]| for X = D^T*, D*, Lambda (the series converge monotonically or
+    with shrinking oscillations where they converge, so the last step bounds the remainder
+    to within a small factor)."""
+    from sonine_gen.runtime.resonance import validity
+
+    rng = np.random.default_rng(8)
+    p = dict(mu=np.exp(rng.uniform(-3, 3, n_box)), omega=np.exp(rng.uniform(-1, 1, n_box)),
+             alpha=rng.uniform(0.3, 1, n_box), alpha0=rng.uniform(0.3, 1, n_box), phi=rng.uniform(0.01, 0.5, n_box),
+             tex=np.exp(rng.uniform(-3, 6, n_box)))
+    e = evaluate(**p, order=order)
+    ok = validity(e, order=order)["valid"]
+    step = {k: np.abs(e[f"{k}_{order}"] - e[f"{k}_{order - 1}"]) / np.abs(e[f"{k}_{order}"]) for k in ("DT", "D", "Lambda")}
+    worst = np.max(list(step.values()), axis=0)
+    rows = [[f"{p['mu'][i]:.3g}", f"{p['omega'][i]:.3g}", f"{p['alpha'][i]:.2f}", f"{p['alpha0'][i]:.2f}",
+             f"{p['phi'][i]:.2f}", f"{p['tex'][i]:.3g}", *[f"{step[k][i]:.1e}" for k in step], "yes" if ok[i] else "no"]
+            for i in np.argsort(-worst) if worst[i] > bound]
+    return [f"## Where order {order} has not converged", "",
+            f"{n_box} seeded points of the same box; a quantity counts as converged at order {order} when its last step",
+            f"|X[{order}] - X[{order - 1}]| is at most {bound:g} of |X[{order}]|.  {int((worst > bound).sum())} points exceed",
+            f"that for D^T*, D* or Lambda, {int((ok & (worst > bound)).sum())} of them where `validity(order={order})` holds",
+            f"(of {int(ok.sum())} valid points).  Largest step first:", "",
+            *table(["m0/m", "s0/s", "alpha", "alpha0", "phi", "T_ex*", "step DT", "step D", "step Lambda", "valid"], rows),
+            "", "Median last step over the valid points: " + ", ".join(
+                f"{k} {np.median(step[k][ok]):.1e}" for k in step) + ".", ""]
+
+
 def main() -> None:
     lines = ["# D^T*, D* and Lambda beyond the second Sonine approximation", "",
              "Generated by `python -m reports.transport_orders` (reports/transport_orders.py). Each row is one",
@@ -154,7 +212,7 @@ def main() -> None:
         t2 = tracer2["DT"]
         rows.append([label, "DT", "tracer at 2"] + ["", *[f"{v:.6g}" for v in t2]] + [f"{t2[-1] / t2[0] - 1:+.2%}"])
     lines += table(header, rows)
-    lines += ["", *paper_systems_section(), *rate_section()]
+    lines += ["", *paper_systems_section(), *unconverged_section(), *rate_section()]
     OUT.write_text("\n".join(lines) + "\n")
     print(f"wrote {OUT}")
 

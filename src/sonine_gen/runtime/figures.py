@@ -31,7 +31,8 @@ def save(fig, path, dpi=110) -> list[Path]:
     return out
 
 
-def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole_color="0.45", lw=1.6, alpha=1.0):
+def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole_color="0.45", lw=1.6, alpha=1.0,
+                  pole_ms=4, pole_zorder=3):
     """Draw the branches of a :class:`sonine_gen.runtime.segregate.MarginalCurve` on ``ax``
     (sigma0/sigma horizontal, m0/m vertical, log scale): where Lambda is meaningful in
     ``style``, where it is in doubt (``valid`` = 0: near the resonance, relax_ratio < 1, or
@@ -54,7 +55,7 @@ def draw_marginal(ax, curve, style="-", color="C0", label=None, poles=True, pole
             pts = [(o, m) for o, m, c in curve.poles if c == cause]
             if pts:
                 ref, n = curve.params["reference"], curve.params["order"]
-                ax.plot(*zip(*pts), marker, color=pole_color, ms=4, ls="none",
+                ax.plot(*zip(*pts), marker, color=pole_color, ms=pole_ms, ls="none", zorder=pole_zorder,
                         label=f"pole of Λ[{n}], {ref} ({'Δθ,0 resonance' if cause == 'resonance' else 'D^T* denominator'})")
     ax.set_yscale("log")
     ax.set_xlabel(r"$\sigma_0/\sigma$")

@@ -1,0 +1,168 @@
+"""Figs. 13-17 beyond the second Sonine approximation: the suspension's marginal curves
+Lambda[N] = 0 (8.4) at orders 1, 2 and N_CONV, their poles, and how far the paper's BNE/RBNE
+boundaries move with the order.
+
+The first and second orders are traced on the whole plane (``marginal_curve``, generated
+scenes); order N_CONV is continued from the second (``continue_curve``: a few N-th order
+evaluations per point of the curve), and a thinned copy of it once more to N_CHECK, which
+bounds what is left.  Written by `make convergence` into docs/figures/fig13-17_orders.csv
+(read back by `make figures`, which draws the curves) and the section of docs/convergence.md
+returned by :func:`section`.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from reports.markdown import table, write_csv
+from reports.paper_figures import MU_RANGE, OMEGA, PHASE, PHASE_TEX
+from sonine_gen.runtime.segregate import MarginalCurve, continue_curve, marginal_curve
+
+CSV = Path(__file__).resolve().parents[1] / "docs" / "figures" / "fig13-17_orders.csv"
+#: the order drawn as converged: on the planes Lambda[4] is within 1e-4 of Lambda[6]
+#: (the check column of the section measures it at every N_CONV zero)
+N_CONV = 4
+N_CHECK = 6
+ORDERS = (1, 2, N_CONV)
+HEADER = ["fig", "phi", "order", "kind", "branch", "omega", "mu", "residual", "valid", "cause"]
+
+
+def panels():
+    """(fig, phi, alpha, g) of every curve of Figs. 13-17."""
+    return [(fig, phi, alpha, g) for fig, (alpha, phis, g) in PHASE.items() for phi in phis]
+
+
+def compute() -> dict:
+    """{(fig, phi): {order: MarginalCurve}} for ORDERS and N_CHECK, written to CSV."""
+    curves = {}
+    for fig, phi, alpha, g in tqdm(panels(), desc="marginal curves at order N", unit="curve"):
+        kw = dict(alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX, g=g, mu_range=MU_RANGE)
+        c = {n: marginal_curve(OMEGA, order=n, **kw) for n in (1, 2)}
+        c[N_CONV] = continue_curve(_thin(c[2], OMEGA[::2]), N_CONV)
+        c[N_CHECK] = continue_curve(_thin(c[N_CONV], OMEGA[::6], poles=False), N_CHECK)
+        curves[(fig, phi)] = c
+    rows = []
+    for (fig, phi), c in curves.items():
+        for n, cur in c.items():
+            rows += [[fig, phi, n, "zero", int(b), o, m, r, int(v), ""] for b, o, m, r, v in cur.zeros]
+            rows += [[fig, phi, n, "pole", "", o, m, "", "", cause] for o, m, cause in cur.poles]
+    write_csv(CSV, HEADER, rows, fmt=lambda x: f"{x:.17g}" if isinstance(x, float) else x)
+    return curves
+
+
+def _thin(curve: MarginalCurve, omega, poles: bool = True) -> MarginalCurve:
+    """The valid zeros of ``curve`` (where Lambda is meaningful: the stretches that count;
+    all zeros where none is valid) on the sigma0/sigma values ``omega`` only, with its D^T* poles there next to a valid
+    zero (the poles deep in the invalid regions do not bound any curve; resonance poles
+    are kept) or without poles."""
+    keep = np.isin(curve.zeros[:, 1], omega)
+    if (curve.zeros[keep, 4] > 0).any():  # else (Fig. 16: every zero in doubt) all of them
+        keep &= curve.zeros[:, 4] > 0
+    near = {o for o in curve.zeros[keep, 1]}
+    kept = [p for p in curve.poles if p[0] in set(omega) and (p[2] == "resonance" or p[0] in near)] if poles else []
+    return MarginalCurve(curve.zeros[keep], kept, curve.params, curve.unconfirmed)
+
+
+def load() -> dict:
+    """The curves of :func:`compute` from the CSV (computed first if it is missing)."""
+    if not CSV.exists():
+        return compute()
+    zeros: dict = {}
+    poles: dict = {}
+    with open(CSV) as fh:
+        for r in csv.DictReader(fh):
+            key = (int(r["fig"]), float(r["phi"]), int(r["order"]))
+            zeros.setdefault(key, [])
+            poles.setdefault(key, [])
+            if r["kind"] == "zero":
+                zeros[key].append([float(r[k]) for k in ("branch", "omega", "mu", "residual", "valid")])
+            else:
+                poles[key].append((float(r["omega"]), float(r["mu"]), r["cause"]))
+    out: dict = {}
+    for fig, phi, n in zeros:
+        alpha, _, g = PHASE[fig]
+        params = dict(alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX, g=g, order=n, reference="suspension")
+        z = np.array(zeros[(fig, phi, n)]).reshape(-1, 5)
+        out.setdefault((fig, phi), {})[n] = MarginalCurve(z, poles[(fig, phi, n)], params)
+    return out
+
+
+def shifts(ref: MarginalCurve, other: MarginalCurve, valid: bool = True):
+    """For every valid zero of ``ref`` (every zero with ``valid`` False): (omega, mu,
+    mu_other/mu - 1) with mu_other the nearest zero of ``other`` at the same sigma0/sigma (in
+    ln m0/m; NaN when ``other`` has none)."""
+    out = []
+    for _, o, m, _, v in ref.zeros:
+        if valid and not v:
+            continue
+        cand = other.zeros[other.zeros[:, 1] == o, 2]
+        near = cand[np.argmin(np.abs(np.log(cand / m)))] if len(cand) else np.nan
+        out.append((o, m, near / m - 1))
+    return np.array(out).reshape(-1, 3)
+
+
+def _worst(s):
+    """'max |shift| (at sigma0/sigma, m0/m)' of a :func:`shifts` array."""
+    if not len(s) or np.all(np.isnan(s[:, 2])):
+        return "—"
+    k = int(np.nanargmax(np.abs(s[:, 2])))
+    return f"{100 * abs(s[k, 2]):.2g} % ({s[k, 0]:.2f}, {s[k, 1]:.3g})"
+
+
+def section(curves: dict) -> list[str]:
+    """The markdown section of docs/convergence.md."""
+    rows, worst2, worst6, lost_at = [], 0.0, 0.0, []
+    for fig, phi, alpha, g in panels():
+        c = curves[(fig, phi)]
+        valid = bool((c[N_CONV].zeros[:, 4] > 0).any())
+        s1, s2, sc = (shifts(a, b, valid) for a, b in ((c[N_CONV], c[1]), (c[N_CONV], c[2]), (c[N_CHECK], c[N_CONV])))
+        lost = int(np.sum(np.isnan(s1[:, 2]) | (np.abs(np.log1p(np.nan_to_num(s1[:, 2], nan=1e9))) > 1)))
+        median = f"{100 * np.nanmedian(np.abs(s1[:, 2])):.2g} %" if len(s1) else "—"
+        rows.append([str(fig), f"{alpha:g}", f"{phi:g}", {0.0: "0", -np.inf: "-inf"}.get(g, f"{g:g}"),
+                     f"{len(s1)}" if valid else f"0 ({len(s1)} in doubt)", _worst(s1), median, str(lost),
+                     _worst(s2), _worst(sc)])
+        worst2 = max([worst2, *np.abs(s2[:, 2][np.isfinite(s2[:, 2])])])
+        worst6 = max([worst6, *np.abs(sc[:, 2][np.isfinite(sc[:, 2])])])
+        if lost:
+            lost_at.append(f"Fig. {fig} (φ = {phi:g})")
+    return [
+        f"## Figs. 13-17: where the BNE/RBNE boundaries move at order {N_CONV}",
+        "",
+        "Generated by `make convergence` (reports/marginal_orders.py; curves in",
+        "docs/figures/fig13-17_orders.csv, drawn by `make figures`).  The suspension's marginal curves",
+        f"Λ[k] = 0 at k = 1 (the paper's), 2 and {N_CONV}; orders 1 and 2 are traced on the whole plane, order",
+        f"{N_CONV} is continued from the valid zeros of order 2 (`segregate.continue_curve`, on every second σ0/σ",
+        f"of the figure) and, on every sixth, once more to order {N_CHECK}.  For each valid zero of Λ[{N_CONV}] (`validity`",
+        f"holds), the shift is m0/m of the nearest zero of the other order at the same σ0/σ over m0/m of",
+        f"Λ[{N_CONV}] = 0, minus 1 (where no zero is valid, as in Fig. 16, over all zeros).  'lost': zeros of",
+        f"Λ[{N_CONV}] with no zero of Λ[1] within a factor e in m0/m.  The last column bounds what order {N_CONV}",
+        f"leaves: the shift of Λ[{N_CHECK}] = 0.",
+        "",
+        *table(["Fig.", "α = α0", "φ", "g*", f"valid zeros [{N_CONV}]", "[1]: max shift (σ0/σ, m0/m)",
+                "[1]: median", "lost", "[2]: max shift", f"[{N_CHECK}] against [{N_CONV}]"], rows),
+        "",
+        f"Reading: the second Sonine's boundaries are converged at the figures' scale (within {100 * worst2:.2g} %",
+        f"of order {N_CONV} in m0/m; order {N_CHECK} moves order {N_CONV} by at most {100 * worst6:.2g} %).  The paper's",
+        "first Sonine boundaries are off by a few per cent in m0/m (the medians above), up to the maxima listed"
+        + (f"; in {', '.join(lost_at)} a stretch of the converged curve has no first-order counterpart." if lost_at
+           else "."),
+        "For α = α0 = 1 and |g*| → ∞ (Fig. 15) the boundary is D0* + D* = 0, and D*/D0* is a state factor",
+        "independent of the order (elastic, Φ = 0: the ∇n source of the D* equation is that of D0* times it;",
+        "`tests/runtime/test_segregation_orders.py`), so every order gives the same curve.",
+        "",
+    ]
+
+
+def main() -> int:
+    np.seterr(divide="ignore", invalid="ignore")  # the tracers step onto poles (inf there)
+    for line in section(compute()):
+        print(line)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
