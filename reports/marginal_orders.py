@@ -28,7 +28,8 @@ CSV = Path(__file__).resolve().parents[1] / "docs" / "figures" / "fig13-17_order
 N_CONV = 4
 N_CHECK = 6
 ORDERS = (1, 2, N_CONV)
-HEADER = ["fig", "phi", "order", "kind", "branch", "omega", "mu", "residual", "valid", "cause"]
+DRY_ORDERS = (1, 2, N_CONV)
+HEADER = ["fig", "phi", "reference", "order", "kind", "branch", "omega", "mu", "residual", "valid", "cause"]
 
 
 def panels():
@@ -37,19 +38,24 @@ def panels():
 
 
 def compute() -> dict:
-    """{(fig, phi): {order: MarginalCurve}} for ORDERS and N_CHECK, written to CSV."""
+    """{(fig, phi): {(reference, order): MarginalCurve}} for ORDERS and N_CHECK (suspension)
+    and DRY_ORDERS (dry), written to CSV."""
     curves = {}
     for fig, phi, alpha, g in tqdm(panels(), desc="marginal curves at order N", unit="curve"):
-        kw = dict(alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX, g=g, mu_range=MU_RANGE)
-        c = {n: marginal_curve(OMEGA, order=n, **kw) for n in (1, 2)}
-        c[N_CONV] = continue_curve(_thin(c[2], OMEGA[::2]), N_CONV)
-        c[N_CHECK] = continue_curve(_thin(c[N_CONV], OMEGA[::6], poles=False), N_CHECK)
+        kw = dict(alpha=alpha, alpha0=alpha, phi=phi, g=g, mu_range=MU_RANGE)
+        c = {("suspension", n): marginal_curve(OMEGA, order=n, tex=PHASE_TEX, **kw) for n in (1, 2)}
+        c["suspension", N_CONV] = continue_curve(_thin(c["suspension", 2], OMEGA[::2]), N_CONV)
+        c["suspension", N_CHECK] = continue_curve(_thin(c["suspension", N_CONV], OMEGA[::6], poles=False), N_CHECK)
+        # dry: the first order is generated; the second searched per point (coarser), then continued
+        c["dry", 1] = marginal_curve(OMEGA, reference="dry", **kw)
+        c["dry", 2] = marginal_curve(OMEGA[::2], reference="dry", order=2, n_mu=60, iterations=44, **kw)
+        c["dry", N_CONV] = continue_curve(_thin(c["dry", 2], OMEGA[::2]), N_CONV)
         curves[(fig, phi)] = c
     rows = []
     for (fig, phi), c in curves.items():
-        for n, cur in c.items():
-            rows += [[fig, phi, n, "zero", int(b), o, m, r, int(v), ""] for b, o, m, r, v in cur.zeros]
-            rows += [[fig, phi, n, "pole", "", o, m, "", "", cause] for o, m, cause in cur.poles]
+        for (ref, n), cur in c.items():
+            rows += [[fig, phi, ref, n, "zero", int(b), o, m, r, int(v), ""] for b, o, m, r, v in cur.zeros]
+            rows += [[fig, phi, ref, n, "pole", "", o, m, "", "", cause] for o, m, cause in cur.poles]
     write_csv(CSV, HEADER, rows, fmt=lambda x: f"{x:.17g}" if isinstance(x, float) else x)
     return curves
 
@@ -75,7 +81,7 @@ def load() -> dict:
     poles: dict = {}
     with open(CSV) as fh:
         for r in csv.DictReader(fh):
-            key = (int(r["fig"]), float(r["phi"]), int(r["order"]))
+            key = (int(r["fig"]), float(r["phi"]), r["reference"], int(r["order"]))
             zeros.setdefault(key, [])
             poles.setdefault(key, [])
             if r["kind"] == "zero":
@@ -83,11 +89,12 @@ def load() -> dict:
             else:
                 poles[key].append((float(r["omega"]), float(r["mu"]), r["cause"]))
     out: dict = {}
-    for fig, phi, n in zeros:
+    for fig, phi, ref, n in zeros:
         alpha, _, g = PHASE[fig]
-        params = dict(alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX, g=g, order=n, reference="suspension")
-        z = np.array(zeros[(fig, phi, n)]).reshape(-1, 5)
-        out.setdefault((fig, phi), {})[n] = MarginalCurve(z, poles[(fig, phi, n)], params)
+        params = dict(alpha=alpha, alpha0=alpha, phi=phi, tex=PHASE_TEX if ref == "suspension" else None, g=g,
+                      order=n, reference=ref)
+        z = np.array(zeros[(fig, phi, ref, n)]).reshape(-1, 5)
+        out.setdefault((fig, phi), {})[ref, n] = MarginalCurve(z, poles[(fig, phi, ref, n)], params)
     return out
 
 
@@ -113,22 +120,40 @@ def _worst(s):
     return f"{100 * abs(s[k, 2]):.2g} % ({s[k, 0]:.2f}, {s[k, 1]:.3g})"
 
 
+def _row(c: dict, ref: str, check: bool):
+    """(cells of the shift table, lost, [2] shifts, check shifts) for one panel and reference."""
+    conv = c[ref, N_CONV]
+    valid = bool((conv.zeros[:, 4] > 0).any())
+    s1, s2 = shifts(conv, c[ref, 1], valid), shifts(conv, c[ref, 2], valid)
+    sc = shifts(c[ref, N_CHECK], conv, valid) if check else np.zeros((0, 3))
+    lost = int(np.sum(np.isnan(s1[:, 2]) | (np.abs(np.log1p(np.nan_to_num(s1[:, 2], nan=1e9))) > 1)))
+    median = f"{100 * np.nanmedian(np.abs(s1[:, 2])):.2g} %" if len(s1) else "—"
+    cells = [f"{len(s1)}" if valid else f"0 ({len(s1)} in doubt)", _worst(s1), median, str(lost), _worst(s2)]
+    return cells + ([_worst(sc)] if check else []), lost, s2, sc
+
+
+def _finite_max(*arrays) -> float:
+    vals = [abs(x) for a in arrays for x in a[:, 2] if np.isfinite(x)]
+    return max(vals, default=0.0)
+
+
 def section(curves: dict) -> list[str]:
     """The markdown section of docs/convergence.md."""
-    rows, worst2, worst6, lost_at = [], 0.0, 0.0, []
+    rows, dry_rows, s2s, scs, dry2s, lost_at = [], [], [], [], [], []
     for fig, phi, alpha, g in panels():
         c = curves[(fig, phi)]
-        valid = bool((c[N_CONV].zeros[:, 4] > 0).any())
-        s1, s2, sc = (shifts(a, b, valid) for a, b in ((c[N_CONV], c[1]), (c[N_CONV], c[2]), (c[N_CHECK], c[N_CONV])))
-        lost = int(np.sum(np.isnan(s1[:, 2]) | (np.abs(np.log1p(np.nan_to_num(s1[:, 2], nan=1e9))) > 1)))
-        median = f"{100 * np.nanmedian(np.abs(s1[:, 2])):.2g} %" if len(s1) else "—"
-        rows.append([str(fig), f"{alpha:g}", f"{phi:g}", {0.0: "0", -np.inf: "-inf"}.get(g, f"{g:g}"),
-                     f"{len(s1)}" if valid else f"0 ({len(s1)} in doubt)", _worst(s1), median, str(lost),
-                     _worst(s2), _worst(sc)])
-        worst2 = max([worst2, *np.abs(s2[:, 2][np.isfinite(s2[:, 2])])])
-        worst6 = max([worst6, *np.abs(sc[:, 2][np.isfinite(sc[:, 2])])])
+        head = [str(fig), f"{alpha:g}", f"{phi:g}", {0.0: "0", -np.inf: "-inf"}.get(g, f"{g:g}")]
+        cells, lost, s2, sc = _row(c, "suspension", True)
+        rows.append(head + cells)
+        s2s.append(s2)
+        scs.append(sc)
         if lost:
             lost_at.append(f"Fig. {fig} (φ = {phi:g})")
+        cells, _, s2, _ = _row(c, "dry", False)
+        dry_rows.append(head + cells)
+        dry2s.append(s2)
+    columns = ["Fig.", "α = α0", "φ", "g*", f"valid zeros [{N_CONV}]", "[1]: max shift (σ0/σ, m0/m)", "[1]: median",
+               "lost", "[2]: max shift"]
     return [
         f"## Figs. 13-17: where the BNE/RBNE boundaries move at order {N_CONV}",
         "",
@@ -142,17 +167,31 @@ def section(curves: dict) -> list[str]:
         f"Λ[{N_CONV}] with no zero of Λ[1] within a factor e in m0/m.  The last column bounds what order {N_CONV}",
         f"leaves: the shift of Λ[{N_CHECK}] = 0.",
         "",
-        *table(["Fig.", "α = α0", "φ", "g*", f"valid zeros [{N_CONV}]", "[1]: max shift (σ0/σ, m0/m)",
-                "[1]: median", "lost", "[2]: max shift", f"[{N_CHECK}] against [{N_CONV}]"], rows),
+        *table(columns + [f"[{N_CHECK}] against [{N_CONV}]"], rows),
         "",
-        f"Reading: the second Sonine's boundaries are converged at the figures' scale (within {100 * worst2:.2g} %",
-        f"of order {N_CONV} in m0/m; order {N_CHECK} moves order {N_CONV} by at most {100 * worst6:.2g} %).  The paper's",
-        "first Sonine boundaries are off by a few per cent in m0/m (the medians above), up to the maxima listed"
+        f"Reading: the second Sonine's boundaries are converged at the figures' scale (within"
+        f" {100 * _finite_max(*s2s):.2g} % of order {N_CONV} in m0/m; order {N_CHECK} moves order {N_CONV} by at most"
+        f" {100 * _finite_max(*scs):.2g} %).  The paper's first Sonine boundaries are off by a few per cent in m0/m",
+        "(the medians above), up to the maxima listed"
         + (f"; in {', '.join(lost_at)} a stretch of the converged curve has no first-order counterpart." if lost_at
            else "."),
         "For α = α0 = 1 and |g*| → ∞ (Fig. 15) the boundary is D0* + D* = 0, and D*/D0* is a state factor",
         "independent of the order (elastic, Φ = 0: the ∇n source of the D* equation is that of D0* times it;",
         "`tests/runtime/test_segregation_orders.py`), so every order gives the same curve.",
+        "",
+        "### The dashed curves: the dry mixture (no gas phase) at order 4",
+        "",
+        f"The same for the dry reference (homogeneous cooling state, docs/dry_reference.md): Λ[1] = 0 generated on",
+        "the whole plane, Λ[2] = 0 searched per point on every second σ0/σ (60 m0/m per line), Λ[4] = 0",
+        "continued from its valid zeros.  The dry rule at orders ≥ 2 has an independent check only for",
+        "α = 1 (it equals the suspension at vanishing drag); for α < 1 these curves rest on the derivation",
+        "alone (docs/dry_reference.md).",
+        "",
+        *table(columns, dry_rows),
+        "",
+        f"Reading: the dry boundaries move much more than the suspension's: the second order is within"
+        f" {100 * _finite_max(*dry2s):.2g} % of order {N_CONV}, and the first order (the paper's dashed curves) is off",
+        "by the shifts listed -- the dry host's a* enters from the second order (docs/dry_reference.md).",
         "",
     ]
 

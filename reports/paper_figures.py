@@ -147,11 +147,14 @@ def figs_13_17(plt):
             dry = marginal_curve(OMEGA, alpha=alpha, alpha0=alpha, phi=phi, g=g, reference="dry", mu_range=MU_RANGE)
             tag = f", φ = {phi}" if len(phis) > 1 else ""
             last = phi == phis[-1]
-            draw_marginal(ax, orders[(fig_no, phi)][n_conv], "-", color, label=f"suspension, Λ[{n_conv}]{tag}",
+            drawn = orders[(fig_no, phi)]
+            draw_marginal(ax, drawn["suspension", n_conv], "-", color, label=f"suspension, Λ[{n_conv}]{tag}",
                           poles=last, pole_color="C1", lw=4.0, alpha=0.3, pole_ms=6, pole_zorder=5)
             draw_marginal(ax, sus, "-", color, label=f"suspension, Λ[1]{tag}", poles=last)
-            draw_marginal(ax, orders[(fig_no, phi)][2], "-.", color, label=f"suspension, Λ[2]{tag}", poles=last,
+            draw_marginal(ax, drawn["suspension", 2], "-.", color, label=f"suspension, Λ[2]{tag}", poles=last,
                           pole_color="C2", lw=1.0, pole_ms=2.5, pole_zorder=2)
+            draw_marginal(ax, drawn["dry", n_conv], "--", color, label=f"dry, Λ[{n_conv}]{tag}", poles=False, lw=4.0,
+                          alpha=0.3)
             draw_marginal(ax, dry, "--", color, label=f"dry (no gas phase), Λ[1]{tag}", poles=last,
                           pole_color="0.75")
             for ref, c in (("suspension", sus), ("dry", dry)):
@@ -160,8 +163,8 @@ def figs_13_17(plt):
         gtxt = {0.0: r"|g^*|\to 0", -np.inf: r"|g^*|\to\infty"}.get(g, f"g^* = {g:g}")
         phitxt = ", ".join(str(p) for p in phis)
         ax.set_title(f"Fig. {fig_no}: d = 3, $\\alpha=\\alpha_0={alpha}$, φ = {phitxt}, $T_{{ex}}^*={PHASE_TEX}$, ${gtxt}$\n"
-                     f"Λ[k] = 0: suspension k = 1 solid, 2 dash-dot, {n_conv} wide; dry k = 1 dashed; "
-                     "markers: poles", fontsize=8)
+                     f"Λ[k] = 0: suspension k = 1 solid, 2 dash-dot, {n_conv} wide; dry k = 1 dashed, {n_conv} wide dashed; "
+                     "markers: poles", fontsize=7)
         ax.set_xlim(OMEGA[0], OMEGA[-1])
         ax.set_ylim(*MU_RANGE)
         ax.grid(alpha=0.3)

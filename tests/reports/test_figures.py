@@ -50,23 +50,25 @@ def test_figs_13_17_points_are_zeros_of_lambda():
 
 
 def test_figs_13_17_higher_orders_are_zeros_of_their_order():
-    """fig13-17_orders.csv (reports/marginal_orders.py): every order-2 zero is a zero of
-    Lambda_2, and every fifth zero of the higher orders one of Lambda_N at order N
-    (evaluate(order=N), recomputed here)."""
+    """fig13-17_orders.csv (reports/marginal_orders.py): every order-2 zero of the suspension
+    is a zero of Lambda_2, and every fifth zero of the other orders (the dry mixture's from 2)
+    one of Lambda_N at its order N (recomputed here)."""
     rows = [r for r in _rows("fig13-17_orders") if r["kind"] == "zero"]
     params = {13: (1.0, 0.0), 14: (0.8, 0.0), 15: (1.0, -np.inf), 16: (0.8, -np.inf), 17: (0.7, -1.0)}
-    orders = sorted({int(r["order"]) for r in rows})
-    assert orders[:2] == [1, 2] and max(orders) >= 4
-    for n in orders[1:]:
-        for fig, (alpha, g) in params.items():
-            sel = [r for r in rows if int(r["fig"]) == fig and int(r["order"]) == n]
-            sel = sel if n == 2 else sel[::5]
-            assert sel, (fig, n)
-            mu, om, phi = (np.array([float(r[k]) for r in sel]) for k in ("mu", "omega", "phi"))
-            out = seg.evaluate(mu, om, alpha, alpha, phi, 0.1, order=n if n > 2 else None)
-            _, res = seg.combine(out, g, n)
-            ok = (res <= 1e-10) | seg._negligible(out, g, n)
-            assert ok.all(), (fig, n, res[~ok])
+    for ref in ("suspension", "dry"):
+        orders = sorted({int(r["order"]) for r in rows if r["reference"] == ref})
+        assert orders[:2] == [1, 2] and max(orders) >= 4
+        for n in orders[1:]:
+            for fig, (alpha, g) in params.items():
+                sel = [r for r in rows if int(r["fig"]) == fig and int(r["order"]) == n and r["reference"] == ref]
+                sel = sel if (n, ref) == (2, "suspension") else sel[::5]
+                assert sel, (fig, ref, n)
+                mu, om, phi = (np.array([float(r[k]) for r in sel]) for k in ("mu", "omega", "phi"))
+                fast = n == 2 and ref == "suspension"
+                out = seg.evaluate(mu, om, alpha, alpha, phi, 0.1, reference=ref, order=None if fast else n)
+                _, res = seg.combine(out, g, n)
+                ok = (res <= 1e-10) | seg._negligible(out, g, n)
+                assert ok.all(), (fig, ref, n, res[~ok])
 
 
 def test_stability_worst_points_are_what_the_evaluator_gives():

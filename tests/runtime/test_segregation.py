@@ -149,8 +149,8 @@ def test_input_errors():
         seg.segregation(1, 1, 1, 1, 0.1, 0.1, g=np.nan)
     with pytest.raises(ValueError, match="phi"):
         seg.segregation(1, 1, 1, 1, 0.9, 0.1)
-    with pytest.raises(ValueError, match="order"):
-        seg.marginal_curve([1.0], alpha=1, alpha0=1, phi=0.1, order=2, reference="dry")
+    with pytest.raises(ValueError, match="order"):  # the dry reference has orders 1..12 (evaluate_dry)
+        seg.marginal_curve([1.0], alpha=1, alpha0=1, phi=0.1, order=13, reference="dry")
 
 
 def test_cli_segregation_and_phase_diagram(tmp_path, capsys):

@@ -58,9 +58,18 @@ def test_continued_curve_is_the_curve_searched_at_that_order():
     assert all(near(z, searched.zeros) for z in cont.zeros)
     with pytest.raises(ValueError, match="order"):
         continue_curve(two, 2)
-    dry = sonine_gen.marginal_curve([2.0], alpha=0.7, alpha0=0.7, phi=0.2, g=-1.0, n_mu=20, reference="dry")
-    with pytest.raises(ValueError, match="suspension"):
-        continue_curve(dry, 3)
+    # the dry reference (no gas phase): from its second order (searched) to the third; every
+    # valid zero is kept and is a zero of segregation(reference="dry", order=3)
+    kw_dry = dict(alpha=0.7, alpha0=0.7, phi=0.2, g=-1.0, reference="dry")
+    dry2 = sonine_gen.marginal_curve([2.0, 3.0], order=2, n_mu=40, **kw_dry)
+    dry3 = continue_curve(dry2, 3)
+    assert dry3.params["reference"] == "dry" and dry3.zeros[:, 4].sum() == dry2.zeros[:, 4].sum() >= 2
+    seg = sonine_gen.segregation(dry3.zeros[:, 2], dry3.zeros[:, 1], order=3, **{k: v for k, v in kw_dry.items()
+                                                                                 if k != "reference"},
+                                 reference="dry")
+    assert np.all(np.abs(seg["Lambda_3"]) < 1e-9 * np.abs(seg["Lambda_1"]))
+    with pytest.raises(ValueError, match="order"):
+        continue_curve(dry2, 13)
 
 
 def test_elastic_d_over_d0_does_not_depend_on_the_order():

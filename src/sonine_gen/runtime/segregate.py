@@ -8,8 +8,9 @@ the cold plate (BNE); Lambda < 0: it sinks towards the hot plate (RBNE).  The ge
 scenes give Lambda = Lambda_k + g* Lambda_g_k, so every g* costs one evaluation; for
 |g*| -> oo the sign of Lambda is that of g* Lambda_g_k, and Lambda = 0 becomes D0* + D* = 0.
 
-``reference="dry"`` uses the dry granular mixture (no gas phase, homogeneous cooling state,
-first Sonine; docs/dry_reference.md): the dashed lines of the paper's Figs. 13-17.
+``reference="dry"`` uses the dry granular mixture (no gas phase, homogeneous cooling state;
+first Sonine generated, order N by ``evaluate_dry(order=N)``; docs/dry_reference.md): the
+dashed lines of the paper's Figs. 13-17.
 
 The marginal-curve tracer works on Lambda times the quantities that vanish at its poles --
 relax_ratio - 1 (the Delta_theta0 resonance, docs/resonance.md) and the D^T* determinant --
@@ -55,22 +56,26 @@ def _check_g(g):
 
 
 def _orders(reference: str, order: int = 2):
-    """The Sonine orders of Lambda that ``reference`` offers up to ``order`` (the dry
-    reference has the first only; the suspension up to the host's highest order)."""
+    """The Sonine orders of Lambda that ``reference`` offers up to ``order`` (up to the host's
+    highest order; the suspension always has the second, the dry reference's generated scene
+    the first only, its higher orders from ``evaluate_dry(order=N)``)."""
     from sonine_gen.runtime.host import check_order
 
-    if reference != "suspension":
-        return (1,)
     check_order(order, 1)
-    return tuple(range(1, max(order, 2) + 1))
+    return tuple(range(1, (max(order, 2) if reference == "suspension" else order) + 1))
 
 
 def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", order=None):
     """The outputs of the scene behind ``reference`` (tex is not used by the dry one);
     ``order=1`` may return only the first-Sonine outputs, ``order`` > 2 adds the N-th
-    Sonine keys (:func:`sonine_gen.evaluate`, per point)."""
+    Sonine keys (:func:`sonine_gen.evaluate`, per point; for the dry reference ``order`` >= 2,
+    :func:`sonine_gen.evaluate_dry`)."""
     mod = _module(reference, order)
     kw = dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
+    if reference == "dry" and order is not None and order > 1:
+        from sonine_gen.runtime.evaluate import evaluate_dry
+
+        return evaluate_dry(**kw, order=order)
     if reference == "suspension":
         if tex is None:
             raise ValueError("tex (T_ex* > 0) is required for reference='suspension'")
@@ -115,11 +120,12 @@ def _negligible(out: dict, g, order: int):
     return np.abs(t1) + np.abs(t2) <= 1e-12 * np.abs(out["xi"] * D0) * (np.abs(g) + out["pstar"])
 
 
-def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension", order=2) -> dict:
+def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension", order=None) -> dict:
     """Segregation factor Lambda (8.3) at g* = ``g`` (broadcasting; ``g=0``: no gravity,
     ``g=-inf``: gravity only).  Returns ``Lambda_1``, ``Lambda_2`` (first and second Sonine;
-    the dry reference has only ``Lambda_1``; ``order`` = N > 2 adds ``Lambda_3 .. Lambda_N``
-    with the host at the same order), ``regime_1``, ``regime_2``, ... ("BNE" for
+    the dry reference by default only ``Lambda_1``, its generated scene; ``order`` = N adds
+    ``Lambda_n`` up to N with the host at the same order, per point for n > 2 and for the
+    dry n >= 2), ``regime_1``, ``regime_2``, ... ("BNE" for
     Lambda > 0, "RBNE" for Lambda < 0, "none" at Lambda = 0) and, for the suspension,
     ``relax_ratio``, ``detT_1`` and ``valid`` (False near the Delta_theta0 pole, for
     relax_ratio < 1 or detT_1 <= 0, where Lambda is not meaningful:
@@ -127,8 +133,12 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
     the D^T* conditions count only where Phi != 0).  For infinite g the
     Lambda entries are +-inf with the sign of the limit."""
     g = _check_g(g)
+    if order is None:
+        order = 2 if reference == "suspension" else 1
     orders = _orders(reference, order)
-    out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference, order=max(orders) if max(orders) > 2 else None)
+    top = max(orders)
+    out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference,
+                   order=top if top > 2 or (reference == "dry" and top > 1) else None)
     res = {}
     for k in orders:
         lam, _ = combine(out, g, k)
@@ -166,8 +176,8 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     """Every point of Lambda = 0 (8.4) on the lines sigma0/sigma = const of ``omega``, for
     m0/m in ``mu_range`` (log grid of ``n_mu`` points), classified as described in the
     module docstring; zeros are linked into branches by continuity in ln m0/m."""
-    if order not in _orders(reference, order if reference == "suspension" else 1):
-        raise ValueError(f"order must be one of {_orders(reference)} for reference={reference!r}, got {order!r}")
+    if order not in _orders(reference, order):
+        raise ValueError(f"order must be an integer in 1..12 for reference={reference!r}, got {order!r}")
     lo_mu, hi_mu = mu_range
     if not 0 < lo_mu < hi_mu:
         raise ValueError(f"mu_range must satisfy 0 < lo < hi, got {mu_range!r}")
@@ -200,8 +210,8 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
 
 
 def continue_curve(curve: MarginalCurve, order: int, *, iterations: int = 20) -> MarginalCurve:
-    """The suspension's marginal curve (and D^T* poles) at Sonine order ``order``, followed
-    from ``curve`` (the same parameters at a lower order, typically 2): at fixed sigma0/sigma
+    """The marginal curve (and D^T* poles) at Sonine order ``order``, followed from ``curve``
+    (the same parameters and reference at a lower order, typically 2; 1 for the dry one): at fixed sigma0/sigma
     every zero of Lambda and every zero of the D^T* determinant is continued by the secant
     method in ln m0/m from the lower order's point, to a step <= 1e-12, and each zero is
     confirmed as a zero of 8.4 (``ZERO_TOL``).  The resonance poles (relax_ratio = 1) do not
@@ -212,14 +222,12 @@ def continue_curve(curve: MarginalCurve, order: int, *, iterations: int = 20) ->
     A point whose continuation does not converge, or jumps by more than 0.5 in ln m0/m,
     counts as ``unconfirmed``."""
     p = dict(curve.params)
-    if p["reference"] != "suspension":
-        raise ValueError("continue_curve follows the suspension's curves only (the dry reference has order 1)")
-    check = _orders("suspension", order)
+    _orders(p["reference"], order)
     if order <= p["order"]:
-        raise ValueError(f"order must exceed the curve's order {p['order']} (at most {max(check)}), got {order}")
+        raise ValueError(f"order must exceed the curve's order {p['order']} (at most 12), got {order}")
 
     def at(om, x):
-        out = evaluate(np.exp(x), om, p["alpha"], p["alpha0"], p["phi"], p["tex"], order=order)
+        out = evaluate(np.exp(x), om, p["alpha"], p["alpha0"], p["phi"], p["tex"], p["reference"], order=order)
         return out, combine(out, p["g"], order)[0]
 
     z = curve.zeros
