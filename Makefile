@@ -57,7 +57,7 @@ limits: generated
 	$(PY) -m reports.limits_table
 
 # N-th Sonine convergence: D0* table and chart, the Figs. 13-17 marginal curves at order 4 and their
-# shifts (docs/convergence.md, docs/figures/fig13-17_orders.csv), then transport-orders; about 25 minutes
+# shifts (docs/convergence.md, docs/figures/fig13-17_orders.csv), then transport-orders; about 15 minutes
 convergence: generated
 	$(PY) -m reports.convergence
 	$(PY) -m reports.transport_orders
