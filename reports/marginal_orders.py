@@ -1,11 +1,12 @@
-"""Figs. 13-17 beyond the second Sonine approximation: the suspension's marginal curves
-Lambda[N] = 0 (8.4) at orders 1, 2 and N_CONV, their poles, and how far the paper's BNE/RBNE
-boundaries move with the order.
+"""Figs. 13-17 beyond the second Sonine approximation: the marginal curves Lambda[N] = 0
+(8.4) of the suspension and of the dry mixture at orders 1, 2 and N_CONV, their poles, and
+how far the paper's BNE/RBNE boundaries move with the order.
 
-The first and second orders are traced on the whole plane (``marginal_curve``, generated
-scenes); order N_CONV is continued from the second (``continue_curve``: a few N-th order
-evaluations per point of the curve), and a thinned copy of it once more to N_CHECK, which
-bounds what is left.  Written by `make convergence` into docs/figures/fig13-17_orders.csv
+The suspension's first and second orders are traced on the whole plane (``marginal_curve``,
+generated scenes); order N_CONV is continued from the second (``continue_curve``: a few N-th
+order evaluations per point of the curve), and a thinned copy of it once more to N_CHECK,
+which bounds what is left.  The dry mixture's second order is searched per point on a
+coarser grid, then continued to N_CONV.  Written by `make convergence` into docs/figures/fig13-17_orders.csv
 (read back by `make figures`, which draws the curves) and the section of docs/convergence.md
 returned by :func:`section`.
 """
@@ -27,8 +28,6 @@ CSV = Path(__file__).resolve().parents[1] / "docs" / "figures" / "fig13-17_order
 #: (the check column of the section measures it at every N_CONV zero)
 N_CONV = 4
 N_CHECK = 6
-ORDERS = (1, 2, N_CONV)
-DRY_ORDERS = (1, 2, N_CONV)
 HEADER = ["fig", "phi", "reference", "order", "kind", "branch", "omega", "mu", "residual", "valid", "cause"]
 
 
@@ -38,8 +37,8 @@ def panels():
 
 
 def compute() -> dict:
-    """{(fig, phi): {(reference, order): MarginalCurve}} for ORDERS and N_CHECK (suspension)
-    and DRY_ORDERS (dry), written to CSV."""
+    """{(fig, phi): {(reference, order): MarginalCurve}}: orders 1, 2, N_CONV and N_CHECK of
+    the suspension, 1, 2 and N_CONV of the dry mixture; written to CSV."""
     curves = {}
     for fig, phi, alpha, g in tqdm(panels(), desc="marginal curves at order N", unit="curve"):
         kw = dict(alpha=alpha, alpha0=alpha, phi=phi, g=g, mu_range=MU_RANGE)

@@ -176,8 +176,7 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     """Every point of Lambda = 0 (8.4) on the lines sigma0/sigma = const of ``omega``, for
     m0/m in ``mu_range`` (log grid of ``n_mu`` points), classified as described in the
     module docstring; zeros are linked into branches by continuity in ln m0/m."""
-    if order not in _orders(reference, order):
-        raise ValueError(f"order must be an integer in 1..12 for reference={reference!r}, got {order!r}")
+    _orders(reference, order)  # ValueError naming the range of order
     lo_mu, hi_mu = mu_range
     if not 0 < lo_mu < hi_mu:
         raise ValueError(f"mu_range must satisfy 0 < lo < hi, got {mu_range!r}")
@@ -222,9 +221,9 @@ def continue_curve(curve: MarginalCurve, order: int, *, iterations: int = 20) ->
     A point whose continuation does not converge, or jumps by more than 0.5 in ln m0/m,
     counts as ``unconfirmed``."""
     p = dict(curve.params)
-    _orders(p["reference"], order)
+    _orders(p["reference"], order)  # ValueError naming the range of order
     if order <= p["order"]:
-        raise ValueError(f"order must exceed the curve's order {p['order']} (at most 12), got {order}")
+        raise ValueError(f"order must exceed the curve's order {p['order']}, got {order}")
 
     def at(om, x):
         out = evaluate(np.exp(x), om, p["alpha"], p["alpha0"], p["phi"], p["tex"], p["reference"], order=order)
@@ -233,17 +232,18 @@ def continue_curve(curve: MarginalCurve, order: int, *, iterations: int = 20) ->
     z = curve.zeros
     om, x, ok = _secant(lambda o, x_: at(o, x_)[1], z[:, 1], np.log(z[:, 2]), iterations)
     out, _ = at(om, x)
-    lam, res = combine(out, p["g"], order)
+    _, res = combine(out, p["g"], order)
     ok &= (np.isfinite(res) & (res <= ZERO_TOL)) | _negligible(out, p["g"], order)
     zeros = np.c_[z[:, 0], om, np.exp(x), res, _valid(out, p["g"], order)][ok]
-    det = [(o, m) for o, m, c in curve.poles if c == "determinant"]
+    det = np.array([(o, m) for o, m, c in curve.poles if c == "determinant"]).reshape(-1, 2)
     poles = [pole for pole in curve.poles if pole[2] != "determinant"]
-    if det:
-        po, pm = np.array(det).T
-        po, px, pok = _secant(lambda o, x_: at(o, x_)[0][f"detT_{order}"], po, np.log(pm), iterations)
+    lost = int((~ok).sum())
+    if len(det):
+        po, px, pok = _secant(lambda o, x_: at(o, x_)[0][f"detT_{order}"], det[:, 0], np.log(det[:, 1]), iterations)
         poles += [(float(o), float(np.exp(m)), "determinant") for o, m in zip(po[pok], px[pok])]
+        lost += int((~pok).sum())
     p["order"] = order
-    return MarginalCurve(zeros, sorted(poles), p, unconfirmed=int((~ok).sum()) + int(len(det) and (~pok).sum()))
+    return MarginalCurve(zeros, sorted(poles), p, unconfirmed=lost)
 
 
 def _secant(fun, om, x, iterations, h=1e-4, tol=1e-12, jump=0.5, cap=0.05):
