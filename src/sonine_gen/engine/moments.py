@@ -313,6 +313,10 @@ class ExactPair:
         {power of q: mpf coefficient} (one entry, power 0, when q is a number).  The sum over
         monomials is exact (rationals per parity class); only the final products are at
         ``dps`` digits."""
+        return self._to_mp(self._integrate_exact(F))
+
+    def _integrate_exact(self, F) -> dict:
+        """{(power of q, parity class): exact rational} of :meth:`integrate_q`."""
         sums: dict = {}
         for exps, c in (F * self.w).terms():
             em, ek, el, eg, ew, eq = map(int, exps)
@@ -320,6 +324,9 @@ class ExactPair:
                 continue  # odd Gaussian moments vanish
             R, cls = self._weight(em, ek, el, eg, ew)
             sums[(eq, cls)] = sums.get((eq, cls), 0) + c * R
+        return sums
+
+    def _to_mp(self, sums: dict) -> dict:
         mp = self._mp
         with mp.workdps(self.dps):
             tot: dict = {}
@@ -347,16 +354,16 @@ class ExactPair:
         for t in tests:
             powers, acc = [], t
             for j in range(N):
-                powers.append(self.integrate_q(acc))
+                powers.append(self._integrate_exact(acc))
                 acc = acc * sq
             row = []
-            for l_ in range(N):
+            for l_ in range(N):  # exact: the Laguerre coefficients cancel strongly at large scale (mu = 1e4)
                 tot: dict = {}
                 for j, c in enumerate(coeffs[l_]):
-                    cj = self.mpq(sp.Rational(int(c.p), int(c.q)) * sp.Rational(int(scale.p), int(scale.q)) ** j)
-                    for e, v in powers[j].items():
-                        tot[e] = tot.get(e, 0) + cj * v
-                row.append(tot)
+                    cj = c * scale**j
+                    for key, v in powers[j].items():
+                        tot[key] = tot.get(key, 0) + cj * v
+                row.append(self._to_mp(tot))
             out.append(row)
         return out
 
