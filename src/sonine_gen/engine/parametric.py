@@ -16,8 +16,11 @@ of the Gaussian integrals falls into the same parity class in d = 3 for these mo
 is what makes the prefactor common (checked).  Evaluated in float64 with K = 1/(1 + beta) and
 k2 = beta/(1 + beta) from beta, and P expanded in the smaller of the two, the elements are
 within 7e-16 of the sum of their terms from beta = 1e-4 to 1e4 at N = 8, for both
-perturbations (tests/engine/test_parametric.py).  Nothing prints these yet: they are the
-closed forms the generated N-th order scenes are to be built from.
+perturbations (tests/engine/test_parametric.py).  That bound is per term: the sum over the
+powers of q itself cancels near q = 2 (a condition number of 1.8e7 for one element at
+mu = 1e-3, N = 6), so float64 code printed from these monomials in q would lose up to 1e-9 of
+an element there; a basis in q that does not cancel (Chebyshev terms of q - 1 reach 35 at
+fixed beta, but not yet jointly with the k2 forms) is open.  Nothing prints these yet.
 """
 
 from __future__ import annotations
