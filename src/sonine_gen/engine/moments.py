@@ -284,19 +284,8 @@ class ExactPair:
         parities depend only on ek + ew, so the sum over Wick terms is exact."""
         key = (em, ek, el, eg, ew)
         if key not in self._weights:
-            D, R, cls = self.dim, _fmpq(0), None
-            for i, j, n, c in _wick_terms(ek, el):
-                n_g, j_s = 2 * (eg + i) + ew + j, ew + j
-                rf = reduce(lambda acc, t: acc * _fmpq(sp.Rational(D + 2 * n + 2 * t, 2)), range(em), _fmpq(1))
-                g1, e1 = _half_gamma(j_s + 1)
-                g2_, e2 = _half_gamma(j_s + D)
-                g3, e3 = _half_gamma(n_g + D)
-                h = (n_g + D) % 2
-                R += (_fmpq(c) * rf * self._A ** (-(n + em)) * g1 / g2_ * g3
-                      * self._b ** (-((n_g + D - h) // 2)))
-                this = (e1 - e2 + e3, h)
-                assert cls in (None, this), "parity classes of one monomial differ"
-                cls = this
+            terms, cls = monomial_terms(em, ek, el, eg, ew, self.dim)
+            R = sum((rat * self._A ** (-nA) * self._b ** (-jb) for rat, nA, jb in terms), _fmpq(0))
             self._weights[key] = (R, cls)
         return self._weights[key]
 
@@ -374,6 +363,25 @@ def _fmpq(v):
 
     v = sp.Rational(v)
     return flint.fmpq(int(v.p), int(v.q))
+
+
+def monomial_terms(em, ek, el, eg, ew, dim: int):
+    """The pair integral of r^em x^ek y^el g2^eg w^ew (:meth:`ExactPair._weight`) as Wick
+    terms [(rational, nA, jb)], each rational * A^-nA * b^-jb, and the parity class (e, h)
+    they share (the integral is their sum times pi^(e/2) b^(-h/2) and the common constant)."""
+    out, cls = [], None
+    for i, j, n, c in _wick_terms(ek, el):
+        n_g, j_s = 2 * (eg + i) + ew + j, ew + j
+        rf = reduce(lambda acc, t: acc * _fmpq(sp.Rational(dim + 2 * n + 2 * t, 2)), range(em), _fmpq(1))
+        g1, e1 = _half_gamma(j_s + 1)
+        g2, e2 = _half_gamma(j_s + dim)
+        g3, e3 = _half_gamma(n_g + dim)
+        h = (n_g + dim) % 2
+        out.append((_fmpq(c) * rf * g1 / g2 * g3, n + em, (n_g + dim - h) // 2))
+        if cls not in (None, (e1 - e2 + e3, h)):
+            raise ValueError("parity classes of one monomial differ")
+        cls = (e1 - e2 + e3, h)
+    return out, cls
 
 
 def _half_gamma(m: int):

@@ -25,11 +25,9 @@ fixed beta, but not yet jointly with the k2 forms) is open.  Nothing prints thes
 
 from __future__ import annotations
 
-from functools import reduce
-
 import sympy as sp
 
-from sonine_gen.engine.moments import _fmpq, _half_gamma, _wick_terms, d, sonine
+from sonine_gen.engine.moments import _fmpq, d, monomial_terms, sonine
 
 DIM = 3
 
@@ -43,23 +41,12 @@ def _ring():
 
 def _weights(em, ek, el, eg, ew, cache):
     """The Gaussian, angular and radial integral of r^em x^ek y^el g2^eg w^ew (per the
-    common prefactor) as [(rational, power of B, power of K)] and its parity class."""
+    common prefactor) as [(rational, power of B, power of K)] and its parity class:
+    :func:`moments.monomial_terms` with A^-nA = (2 K)^nA and b^-jb = (2/(B K))^jb."""
     key = (em, ek, el, eg, ew)
     if key not in cache:
-        out, cls = [], None
-        for i, j, n, c in _wick_terms(ek, el):
-            n_g, j_s = 2 * (eg + i) + ew + j, ew + j
-            rf = reduce(lambda acc, t: acc * _fmpq(sp.Rational(DIM + 2 * n + 2 * t, 2)), range(em), _fmpq(1))
-            g1, e1 = _half_gamma(j_s + 1)
-            g2, e2 = _half_gamma(j_s + DIM)
-            g3, e3 = _half_gamma(n_g + DIM)
-            h = (n_g + DIM) % 2
-            jb = (n_g + DIM - h) // 2  # b^-jb = (2/(B K))^jb; A^-(n + em) = (2 K)^(n + em)
-            out.append((_fmpq(c) * rf * g1 / g2 * g3 * 2 ** (n + em + jb), -jb, n + em - jb))
-            if cls not in (None, (e1 - e2 + e3, h)):
-                raise ValueError("parity classes of one monomial differ")
-            cls = (e1 - e2 + e3, h)
-        cache[key] = (out, cls)
+        terms, cls = monomial_terms(em, ek, el, eg, ew, DIM)
+        cache[key] = ([(rat * 2 ** (nA + jb), -jb, nA - jb) for rat, nA, jb in terms], cls)
     return cache[key]
 
 
