@@ -40,7 +40,7 @@ from benchmarks import handwritten
 from derivations import scenes
 from sonine_gen.validation.accuracy import error
 from sonine_gen.engine.printers import c_module as ccodegen
-from sonine_gen.runtime import compiled
+from sonine_gen.runtime import compiled, nongaussian
 
 
 
@@ -125,7 +125,7 @@ def main(argv=None):
                     help="write cost per point and float64 error of D0* per method (make bench: docs/figures/speed_accuracy.csv)")
     a = ap.parse_args(argv)
     from sonine_gen.validation import accuracy
-    from sonine_gen.generated import segregation_d3, tracer_d3, tracer_dilute_d3, tracer_dry_d3
+    from sonine_gen.generated import segregation_d3, state_d3, tracer_d3, tracer_dilute_d3, tracer_dry_d3
 
     pts = sample(a.points)
     mp_pts = sample(a.mp_points, seed=2)
@@ -181,7 +181,9 @@ def main(argv=None):
     del lam_pts["phi"]
     rows += [("segregation scene (Lambda_1)", median_time(lambda: segregation_d3.evaluate(**pts), a.repeats)),
              ("dry scene (first Sonine)", median_time(lambda: tracer_dry_d3.evaluate(**dry_pts), a.repeats)),
-             ("dilute scene", median_time(lambda: tracer_dilute_d3.evaluate(**lam_pts), a.repeats))]
+             ("dilute scene", median_time(lambda: tracer_dilute_d3.evaluate(**lam_pts), a.repeats)),
+             ("Gaussian steady state (state_d3)", median_time(lambda: state_d3.evaluate(**pts), a.repeats)),
+             ("Sonine steady state (a2, a2_0)", median_time(lambda: nongaussian.state(**pts), a.repeats))]
     imports = {m: import_seconds(m, 3 if a.points < 10**5 else 7)
                for m in ("sonine_gen.generated.tracer_d3", "sonine_gen")}
     print(f"general scene, all {len(g)} outputs, {a.points} points (medians of {a.repeats}); "

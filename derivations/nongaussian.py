@@ -123,7 +123,9 @@ def white_noise_a2(dim: int | None = None) -> sp.Expr:
 def steady_residuals(dim: int = 3) -> dict:
     """The four steady-state equations of the module docstring in dimension ``dim``, as
     expressions in the unknowns (theta, a2, tau0, a2_0) and the parameters (mu, alpha,
-    alpha0, lam, lam0, chi, chi0, sbar); keys "theta", "a2", "tau0", "a2_0"."""
+    alpha0, lam, lam0, chi, chi0, sbar); keys "theta", "a2", "tau0", "a2_0"; and "nu1", nu1*
+    with a2 (:func:`nu1_rate`) in the symbols "nu1_args".  What the mpmath reference
+    (``sonine_gen.validation.nongaussian_mp``) is given to solve."""
     theta, tau0, lam, lam0, chi, mu = sp.symbols("theta tau0 lam lam0 chi mu", positive=True)
     h = {k: v.subs(d, dim) * chi for k, v in host_rates().items()}
     back = {M: 1 / (1 + mu), beta: mu / tau0, d: dim}
@@ -133,4 +135,95 @@ def steady_residuals(dim: int = 3) -> dict:
             "a2": -4 * g * a2 + 2 * h["zeta"] + h["C4"],
             "tau0": tau0 * t["zeta0"] + 2 * g0 * (tau0 - 1 / theta),
             "a2_0": -4 * g0 * a2_0 + 2 * t["zeta0"] + t["C40"],
-            "unknowns": (theta, a2, tau0, a2_0), "params": (mu, alpha, alpha0, lam, lam0, chi, chi0, sbar)}
+            "unknowns": (theta, a2, tau0, a2_0), "params": (mu, alpha, alpha0, lam, lam0, chi, chi0, sbar),
+            "nu1": nu1_rate().subs(back), "nu1_args": (mu, tau0, alpha0, a2, chi0, sbar)}
+
+
+# ----------------------------------------------------------------- the generated coefficients
+#: the symbols of the recast tracer coefficients: the names of the model's steps (closures.py,
+#: steady_state.py), so that the scene's definitions of M, M0, 1 - alpha0 feed them
+M_s, M0_s = sp.Symbol("M", positive=True), sp.Symbol("M0", positive=True)
+tau0_m1, one_m_alpha0 = sp.Symbol("tau0_m1", real=True), sp.Symbol("one_m_alpha0", real=True)
+
+#: key -> meaning of the generated coefficients (scene nongaussian_d3): the d = 3 rates as
+#: coefficients of 1, a2 and a2_0, host ones per chi, tracer ones per chi0 sbar^2.  The
+#: cumulant equations enter as their collisional parts 2 zeta* + C4* and 2 zeta0* + C40*,
+#: each printed as one expression: 2 zeta* + C4* ~ (1 - alpha^2)(1 - 2 alpha^2) changes sign at
+#: alpha = 2^(-1/2), where the two terms apart would cancel to 3 digits
+COEFFICIENTS = {
+    "zeta_g": "zeta* per chi at a2 = 0 (2.17)",
+    "zeta_a2": "d zeta*/d a2 per chi",
+    "a2eq_g": "2 zeta* + C4* per chi at a2 = 0: the collisional part of the grains' a2 equation",
+    "a2eq_a2": "d(2 zeta* + C4*)/d a2 per chi",
+    "zeta0_g": "zeta0* per chi0 sbar^2 at a2 = a2_0 = 0 (2.25)",
+    "zeta0_a2": "d zeta0*/d a2 per chi0 sbar^2",
+    "zeta0_a20": "d zeta0*/d a2_0 per chi0 sbar^2",
+    "a20eq_g": "2 zeta0* + C40* per chi0 sbar^2 at a2 = a2_0 = 0: the collisional part of the tracer's a2_0 "
+               "equation",
+    "a20eq_a2": "d(2 zeta0* + C40*)/d a2 per chi0 sbar^2",
+    "a20eq_a20": "d(2 zeta0* + C40*)/d a2_0 per chi0 sbar^2",
+    "nu1_g": "nu1* per chi0 sbar^2 at a2 = 0 (b3)",
+    "nu1_a2": "d nu1*/d a2 per chi0 sbar^2",
+}
+#: the tracer coefficients that depend on tau0 and enter the tau0 equation: their derivatives
+#: d/d tau0 are generated too (keys "<key>_x"), for Newton's method in tau0 - 1
+TAU0_DEPENDENT = ("zeta0_g", "zeta0_a2", "zeta0_a20", "a20eq_g", "a20eq_a2", "a20eq_a20")
+
+
+def _half_powers(e: sp.Expr) -> sp.Expr:
+    """sqrt(beta)^k -> s^k, sqrt(1 + beta)^k -> t^k for odd k (integer powers stay)."""
+    s, t = sp.symbols("s t", positive=True)
+    for base, sym in ((beta, s), (beta + 1, t)):
+        e = e.replace(lambda z, b=base: z.is_Pow and z.base == b and not z.exp.is_integer,
+                      lambda z, y=sym: y ** (2 * z.exp))
+    return sp.factor(e), s, t
+
+
+def recast(e: sp.Expr) -> sp.Expr:
+    """A tracer coefficient E(M, beta, alpha0) as the same function of M, M0, x = tau0 - 1 and
+    e0 = 1 - alpha0, with beta = M0/(M tau0), 1 + beta = (1 + M x)/(M tau0), and its polynomial
+    factor expanded in (e0, x) with each coefficient factored, M - 1 written -M0.  Why: the
+    elastic equilibrium (e0 = x = 0) is then an exact zero of zeta0* and C40* in floating
+    point, so a2_0 = 0 exactly there, and no 1 - M or M (1 + beta) - 1 cancels."""
+    e, s, t = _half_powers(sp.factor(sp.gammasimp(e)))
+    pref, polys = [], []
+    for f in sp.Mul.make_args(e):
+        (polys if (f.base if f.is_Pow else f).has(beta) else pref).append(f)
+    P = sp.Poly(sp.expand(sp.Mul(*polys)), beta)
+    deg = P.degree()
+    mt = M_s * (1 + tau0_m1)
+    poly = sum(c * M0_s**k * mt ** (deg - k) for (k,), c in P.terms())
+    poly = sp.expand(poly.xreplace({alpha0: 1 - one_m_alpha0}).xreplace({M0_s: 1 - M_s}))
+    terms = []
+    for (i, j), c in sp.Poly(poly, one_m_alpha0, tau0_m1).terms():
+        c = sp.factor(c).replace(lambda z: z.is_Add and sp.expand(z - (M_s - 1)) == 0, lambda z: -M0_s)
+        terms.append(c * one_m_alpha0**i * tau0_m1**j)
+    roots = {s: sp.sqrt(M0_s) / sp.sqrt(mt), t: sp.sqrt(1 + M_s * tau0_m1) / sp.sqrt(mt)}
+    pre = sp.Mul(*pref).xreplace(roots).xreplace({alpha0: 1 - one_m_alpha0, M: M_s})
+    return pre * sp.Add(*terms) / mt**deg
+
+
+def _split(e: sp.Expr, dim: int, per: sp.Expr) -> dict[str, sp.Expr]:
+    e = sp.expand(e.subs(d, dim) / per)
+    return {"g": e.coeff(a2, 0).coeff(a2_0, 0), "a2": e.coeff(a2, 1).coeff(a2_0, 0), "a20": e.coeff(a2_0, 1)}
+
+
+@lru_cache(maxsize=None)
+def coefficients_d3() -> dict[str, sp.Expr]:
+    """The expressions behind :data:`COEFFICIENTS` and the tau0-derivatives of
+    :data:`TAU0_DEPENDENT`: host ones in alpha, tracer ones in (M, M0, tau0_m1, one_m_alpha0)
+    (:func:`recast`)."""
+    h, t = host_rates(), tracer_rates()
+    rates = {"zeta": h["zeta"], "a2eq": 2 * h["zeta"] + h["C4"]}
+    out = {}
+    for k, v in rates.items():
+        parts = _split(v, 3, 1)
+        out[f"{k}_g"], out[f"{k}_a2"] = (sp.factor(sp.gammasimp(parts[p])) for p in ("g", "a2"))
+    rates = {"zeta0": t["zeta0"], "a20eq": 2 * t["zeta0"] + t["C40"], "nu1": nu1_rate()}
+    for k, v in rates.items():
+        for p, e in _split(v, 3, chi0 * sbar**2).items():
+            if f"{k}_{p}" in COEFFICIENTS:
+                out[f"{k}_{p}"] = recast(e)
+    for k in TAU0_DEPENDENT:
+        out[f"{k}_x"] = sp.diff(out[k], tau0_m1)
+    return out

@@ -261,6 +261,31 @@ def elastic_bath_free_scene() -> Scene:
                     {lam: 0})
 
 
+NONGAUSSIAN_DOC = """The rates of the non-Gaussian steady state, d = 3 (issue 17; derivations/nongaussian.py):
+zeta*, C4* of the grains and zeta0*, C40*, nu1* of the tracer as coefficients of 1, a2 and
+a2_0 (first order in the fourth cumulants), with the tau0-derivatives that Newton's method
+needs.  Inputs mu, alpha, alpha0 and tau0_m1 = tau0 - 1; sonine_gen.runtime.nongaussian solves
+the steady state with them.  Host coefficients are per chi, tracer ones per chi0 sbar^2."""
+
+
+@lru_cache(maxsize=None)
+def nongaussian_scene() -> Scene:
+    """The first-order Sonine rates (derivations.nongaussian.coefficients_d3) as a scene of
+    plain definitions: M, M0 and 1 - alpha0 named as in the model, the rest folded."""
+    from derivations import nongaussian
+    from sonine_gen.engine.scene import Def
+
+    x = nongaussian.tau0_m1
+    inputs = [PARAMS["mu"], PARAMS["alpha"], PARAMS["alpha0"],
+              Param(x, -1.0, float("inf"), doc="tau0 - 1, tau0 = T0/T the temperature ratio (2.29)")]
+    steps = [Def(nongaussian.M_s, 1 / (1 + mu), doc="m/(m+m0)"), Def(nongaussian.M0_s, mu / (1 + mu), doc="m0/(m+m0)"),
+             Def(nongaussian.one_m_alpha0, 1 - alpha0)]
+    outs = nongaussian.coefficients_d3()
+    docs = {**nongaussian.COEFFICIENTS,
+            **{f"{k}_x": f"d/d tau0 of {k}: {nongaussian.COEFFICIENTS[k]}" for k in nongaussian.TAU0_DEPENDENT}}
+    return Scene("nongaussian_d3", NONGAUSSIAN_DOC, inputs, steps, dict(outs), {k: docs[k] for k in outs})
+
+
 #: every generated scene: (file stem under generated/, scene factory, section title of the formula sheet)
 SCENES = [
     ("tracer_d3", general_scene, "General scene: suspension at finite density, $d=3$"),
@@ -285,4 +310,6 @@ SCENES = [
     ("state_dry_d3", state_dry_scene, r"State of the dry reference (runtime)"),
     ("host_d3", host_scene, r"The grains alone: steady state and second-Sonine $a^*$, $c^*$ (host at order $N$)"),
     ("host_dilute_d3", host_dilute_scene, r"The grains alone, dilute: steady state and $a^*$, $c^*$"),
+    ("nongaussian_d3", nongaussian_scene,
+     r"Non-Gaussian steady state: the rates as coefficients of $a_2$, $a_{2,0}$ (first order)"),
 ]

@@ -3,7 +3,7 @@ docs/nongaussian.md.
 
 For every point of docs/dsmc/campaign.json, the Gaussian steady state (the paper's: theta
 from 2.18, tau0 from 2.29, a2 = a2_0 = 0; ``validation.reference``) and the first-order
-Sonine one (``derivations.nongaussian``: theta, a2, tau0, a2_0 solved together, 30 digits)
+Sonine one (``validation.nongaussian_mp``: theta, a2, tau0, a2_0 solved together, 30 digits)
 against the measured theta, tau0, a2, a2_0, with (DSMC - theory)/sigma and chi^2/n per
 quantity.  The Sonine residuals are the derived closed forms (engine moments) evaluated in
 mpmath; the closures (chi, chi0, R, R0, lambda) are the reference's.
@@ -14,34 +14,29 @@ mpmath; the closures (chi, chi0, R, R0, lambda) are the reference's.
 from __future__ import annotations
 
 import json
+from functools import lru_cache
 from pathlib import Path
 
-import mpmath as mp
-import sympy as sp
-
-from derivations import nongaussian
-from sonine_gen.validation import reference as ref
+from sonine_gen.validation import nongaussian_mp
+from sonine_gen.validation.nongaussian_mp import KEYS
 
 ROOT = Path(__file__).resolve().parents[1]
 CAMPAIGN = ROOT / "docs" / "dsmc" / "campaign.json"
 STRONG = ROOT / "docs" / "dsmc" / "strong.json"  # alpha = 0.5 (reports.dsmc_strong)
 OUT = ROOT / "docs" / "nongaussian.md"
-KEYS = ("theta", "a2", "tau0", "a2_0")
 
 
-def _nu1():
-    mu, tau0 = sp.Symbol("mu", positive=True), sp.Symbol("tau0", positive=True)
-    e = nongaussian.nu1_rate().subs({nongaussian.M: 1 / (1 + mu), nongaussian.beta: mu / tau0, nongaussian.d: 3})
-    return sp.lambdify((mu, tau0, nongaussian.alpha0, nongaussian.a2, nongaussian.chi0, nongaussian.sbar), e,
-                       modules="mpmath")
+@lru_cache(maxsize=None)
+def _model() -> nongaussian_mp.Model:
+    from derivations import nongaussian
+
+    return nongaussian_mp.compile_model(nongaussian.steady_residuals(3))
 
 
-def d0_first(point: dict, state: dict, nu1) -> mp.mpf:
-    """D0*[1] = tau0/(nu1* + gamma0*) (4.12) on ``state`` (theta, a2, tau0), nu1* with a2."""
-    mu, om, al, al0, phi, tex = (mp.mpf(point[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex"))
-    st = ref._State(mu, om, al, al0, phi, tex)
-    g0 = st.lam0() / mp.sqrt(state["theta"])
-    return state["tau0"] / (nu1(mu, state["tau0"], al0, state["a2"], ref.chi0(phi, om), (1 + om) / 2) + g0)
+def reference(point: dict) -> dict:
+    """The 30-digit reference (``validation.nongaussian_mp``) given the derived equations; the
+    tests use it too."""
+    return nongaussian_mp.solve(point, _model())
 
 
 def d0_rows(points) -> tuple[list[str], dict]:
@@ -51,14 +46,14 @@ def d0_rows(points) -> tuple[list[str], dict]:
 
     import sonine_gen
 
-    funcs, nu1, rows = _residuals(), _nu1(), []
+    rows = []
     chi2 = {k: [] for k in ("G[1]", "S[1]", "G[8]", "S[8]")}
     for p in points:
-        res = solve(p, funcs)
-        g1, s1 = (float(d0_first(p, res[k], nu1)) for k in ("gaussian", "sonine"))
+        res = reference(p)
+        g1, s1 = (float(res[k]["D0_1"]) for k in ("gaussian", "sonine"))
         args = {k: np.array([p[k]]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")}
         g8 = float(sonine_gen.evaluate(**args, order=8)["D0_8"][0])
-        s8 = s1 * g8 / g1  # the state's correction applied to the converged series
+        s8 = float(sonine_gen.evaluate(**args, order=8, reference_state="sonine")["D0_8"][0])
         vals = {"G[1]": g1, "S[1]": s1, "G[8]": g8, "S[8]": s8}
         zs = {k: (p["D0"] - v) / p["D0_err"] for k, v in vals.items()}
         for k, z in zs.items():
@@ -69,30 +64,10 @@ def d0_rows(points) -> tuple[list[str], dict]:
     return rows, {k: sum(v) / len(v) for k, v in chi2.items()}
 
 
-def _residuals():
-    r = nongaussian.steady_residuals(3)
-    args = r["unknowns"] + r["params"]
-    return [sp.lambdify(args, r[k], modules="mpmath") for k in KEYS]
-
-
-def solve(point: dict, funcs=None, dps: int = 30) -> dict:
-    """{"gaussian": {...}, "sonine": {...}} of theta, a2, tau0, a2_0 at a campaign point."""
-    funcs = funcs or _residuals()
-    with mp.workdps(dps):
-        mu, om, al, al0, phi, tex = (mp.mpf(point[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex"))
-        st = ref._State(mu, om, al, al0, phi, tex)
-        th = st.theta()
-        gauss = {"theta": th, "a2": mp.mpf(0), "tau0": st.tau0(th), "a2_0": mp.mpf(0)}
-        params = (mu, al, al0, st.lam(), st.lam0(), ref.chi(phi), ref.chi0(phi, om), (1 + om) / 2)
-        x = mp.findroot(lambda *u: [f(*u, *params) for f in funcs], [gauss[k] for k in KEYS])
-        return {"gaussian": gauss, "sonine": dict(zip(KEYS, (x[i] for i in range(4))))}
-
-
 def table(points) -> tuple[list[str], dict]:
-    funcs = _residuals()
     rows, chi2 = [], {(s, k): [] for s in ("gaussian", "sonine") for k in KEYS}
     for p in points:
-        res = solve(p, funcs)
+        res = reference(p)
         cells = [f"{p[k]:g}" for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
         for k in KEYS:
             m, e = p[k], p[f"{k}_err"]
@@ -113,17 +88,65 @@ GRID_FIXED = [dict(mu=8.0, omega=2.0, alpha0=a0, phi=0.2) for a0 in (0.5, 0.9)] 
 
 def grid_rows() -> list[str]:
     """Per grid point: a2, a2_0 and the relative shifts of theta and tau0 from the Gaussian state."""
-    funcs, rows = _residuals(), []
+    rows = []
     for fixed in GRID_FIXED:
         for al in GRID["alpha"]:
             for tex in GRID["tex"]:
                 p = dict(fixed, alpha=al, tex=tex)
-                r = solve(p, funcs)
+                r = reference(p)
                 g, s_ = r["gaussian"], r["sonine"]
                 rows.append(f"| {p['mu']:g} | {p['omega']:g} | {p['alpha0']:g} | {al:g} | {tex:g} | "
                             f"{float(s_['a2']):+.4f} | {float(s_['a2_0']):+.4f} | "
                             f"{float(s_['theta'] / g['theta'] - 1):+.2e} | {float(s_['tau0'] / g['tau0'] - 1):+.2e} |")
     return rows
+
+
+FIGURE = ROOT / "docs" / "figures" / "nongaussian"
+
+
+def figure(points: list[dict]) -> None:
+    """docs/figures/nongaussian.{png,pdf}: a2 and a2_0 of the Sonine state against alpha at
+    four T_ex* (the generated fast path, ``evaluate(reference_state="sonine")``), with the
+    DSMC points; and the theta, tau0 residuals (DSMC - theory)/sigma for both states."""
+    import numpy as np
+
+    import sonine_gen
+    from sonine_gen.runtime.figures import pyplot, save
+
+    plt = pyplot()
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.9))
+    alpha = np.linspace(0.3, 1.0, 141)
+    tracers = (("heavy μ = 8, ω = 2", 8.0, 2.0, "-"), ("light μ = ω = 0.5", 0.5, 0.5, "--"))
+    for j, tex in enumerate((0.1, 1.0, 10.0, 100.0)):
+        for name, mu, om, ls in tracers:
+            o = sonine_gen.evaluate(mu=mu, omega=om, alpha=alpha, alpha0=alpha, phi=0.2, tex=tex, order=1,
+                                    reference_state="sonine")
+            if mu == 8.0:
+                ax[0].plot(alpha, o["a2"], color=f"C{j}", label=f"T_ex* = {tex:g}")
+            ax[1].plot(alpha, o["a2_0"], ls, color=f"C{j}", label=f"{name}" if j == 1 else None)
+    for p in points:
+        c = {0.1: "C0", 1.0: "C1", 10.0: "C2", 100.0: "C3"}.get(p["tex"], "k")
+        ax[0].errorbar(p["alpha"], p["a2"], p["a2_err"], fmt="o", ms=3, color=c)
+        if p["alpha0"] == p["alpha"] and (p["mu"], p["omega"]) in ((8.0, 2.0), (0.5, 0.5)):
+            ax[1].errorbar(p["alpha"], p["a2_0"], p["a2_0_err"], fmt="s" if p["mu"] == 8 else "^", ms=3, color=c)
+    ax[0].set(xlabel="α", ylabel="a2 (grains)", title="grains, φ = 0.2 (lines: Sonine state; points: DSMC)")
+    ax[1].set(xlabel="α = α0", ylabel="a2,0 (tracer)", title="tracer, φ = 0.2")
+    ax[0].legend(fontsize=7)
+    ax[1].legend(fontsize=7)
+    res = [reference(p) for p in points]
+    for k, (key, mk) in enumerate((("theta", "o"), ("tau0", "s"))):
+        for st, col, dx in (("gaussian", "C3", -0.15), ("sonine", "C0", 0.15)):
+            z = [(p[key] - float(r[st][key])) / p[f"{key}_err"] for p, r in zip(points, res)]
+            ax[2].plot(np.arange(len(points)) + dx + 0.3 * k, z, mk, ms=3.5, color=col, mfc="none" if k else col,
+                       label=f"{key}, {st} state")
+    for y in (-3, 3):
+        ax[2].axhline(y, color="0.6", lw=0.8, ls=":")
+    ax[2].set(xlabel="DSMC point (campaign α = 0.9, then α = 0.5)", ylabel="(DSMC − theory)/σ",
+              title="θ and τ0 residuals")
+    ax[2].legend(fontsize=7)
+    fig.tight_layout()
+    save(fig, FIGURE)
+    plt.close(fig)
 
 
 def _chi2_lines(chi2) -> list[str]:
@@ -166,8 +189,9 @@ def main() -> None:
         "",
         "G[n]: the n-th Sonine D0* on the Gaussian state (the paper's; G[8] from the generated scene). S[1]: D0*[1]",
         "= τ0/(ν1* + γ0*) on the Sonine state, with ν1* corrected for the grains' a2 (`nongaussian.nu1_rate`). S[8]:",
-        "G[8] times S[1]/G[1] (the state's correction carried to the converged series, an estimate). Last two",
-        "columns: the truncation's effect G[8]/G[1] − 1 and the state's S[1]/G[1] − 1.",
+        "`evaluate(order=8, reference_state=\"sonine\")`, the 8th order on the Sonine state with ν1* corrected (the a2",
+        "terms of the other matrix elements are not derived). Last two columns: the truncation's effect G[8]/G[1] − 1",
+        "and the state's S[1]/G[1] − 1.",
         "",
         "| μ | ω | α | α0 | D0* DSMC | G[1] | S[1] | G[8] | S[8] | z G[1] | z S[1] | z G[8] | z S[8] | truncation | "
         "state |",
@@ -188,6 +212,8 @@ def main() -> None:
         *(["| χ²/n | " + " | ".join(d0s_chi2) + " |", "|---|" + "---|" * len(d0s_chi2),
            "| D0* | " + " | ".join(f"{v:.2f}" for v in d0s_chi2.values()) + " |"] if strong else ["(not run)"]),
         "",
+        "![a2, a2,0 and the residuals](figures/nongaussian.png)",
+        "",
         "## Theory on the issue's grid (φ = 0.2)",
         "",
         "a2, a2,0 of the Sonine state and its relative shifts of θ and τ0 from the Gaussian one.",
@@ -197,6 +223,7 @@ def main() -> None:
         *grid_rows(),
         "",
     ]
+    figure(points + strong)
     OUT.write_text("\n".join(lines))
     print("\n".join(lines))
 

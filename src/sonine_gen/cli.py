@@ -34,6 +34,11 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--order", type=int, default=2,
                    help="Sonine order N (default 2); N > 2 adds D0_n, DU_n, DT_n, D_n, "
                         "Lambda_n for n = 3..N (N <= 12) with the host at order n")
+    from sonine_gen.runtime.evaluate import REFERENCE_STATES
+
+    e.add_argument("--reference-state", choices=REFERENCE_STATES, default=REFERENCE_STATES[0],
+                   help="steady state: the paper's Maxwellian one (default) or the first-order Sonine one with the "
+                        "fourth cumulants a2, a2_0 (D0*, D_U* only; docs/non_gaussian_state.md)")
     e.add_argument("--json", action="store_true", help="print one JSON object")
 
     s = sub.add_parser("segregation", help="segregation factor Lambda (8.3) and BNE/RBNE at one point")
@@ -162,8 +167,8 @@ def main(argv: list[str] | None = None) -> int:
             scene = "tracer_dilute_d3"
         else:
             params = {k: getattr(args, k) for k in DEFAULTS}
-            out = sonine_gen.evaluate(**params, order=args.order)
-            scene = "tracer_d3"
+            out = sonine_gen.evaluate(**params, order=args.order, reference_state=args.reference_state)
+            scene = "tracer_d3" if args.reference_state == "gaussian" else "tracer_d3 on the Sonine state"
     except ValueError as exc:
         print(f"sonine-gen: error: {exc}", file=sys.stderr)
         return 2

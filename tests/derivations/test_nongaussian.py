@@ -20,7 +20,7 @@ import sympy as sp
 
 from derivations import collision
 from derivations import nongaussian as ng
-from reports import nongaussian as report
+from reports.nongaussian import reference
 from sonine_gen.engine.moments import d
 from sonine_gen.validation.quadrature import Species, _dot, maxwellian_moment
 
@@ -75,12 +75,11 @@ def test_tracer_rates_limits():
 
 
 def test_steady_state_limits():
-    funcs = report._residuals()
     base = dict(phi=0.2, tex=1.0)
-    elastic = report.solve(dict(mu=8.0, omega=2.0, alpha=1.0, alpha0=1.0, **base), funcs)["sonine"]
+    elastic = reference(dict(mu=8.0, omega=2.0, alpha=1.0, alpha0=1.0, **base))["sonine"]
     for k, v in (("theta", 1), ("tau0", 1), ("a2", 0), ("a2_0", 0)):
         assert abs(elastic[k] - v) < mp.mpf("1e-25"), k
-    equal = report.solve(dict(mu=1.0, omega=1.0, alpha=0.5, alpha0=0.5, **base), funcs)
+    equal = reference(dict(mu=1.0, omega=1.0, alpha=0.5, alpha0=0.5, **base))
     s = equal["sonine"]
     assert abs(s["tau0"] - 1) < mp.mpf("1e-25") and abs(s["a2_0"] - s["a2"]) < mp.mpf("1e-25")
     # the bath's drag adds 4 gamma* to the a2 equation's rate: a2 between 0 and its

@@ -18,7 +18,7 @@ from sonine_gen.generated import tracer_d2 as _disks
 from sonine_gen.generated import tracer_d3 as _general
 from sonine_gen.generated import tracer_dilute_d3 as _dilute
 from sonine_gen.generated import tracer_dry_d3 as _dry
-from sonine_gen.runtime import higher_order, host
+from sonine_gen.runtime import higher_order, host, nongaussian
 
 OUTPUT_KEYS = _general.OUTPUT_KEYS
 #: highest Sonine order of ``evaluate(order=N)``: the size of the generated exact tables
@@ -67,7 +67,12 @@ SCENES = ("full", "lambda")
 LAMBDA_KEYS = ("Lambda", "Lambda_g", "D0", "DT", "D", "detT", "rateT")
 
 
-def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2, method="auto", scene="full"):
+#: the steady states ``evaluate`` can rest on: the paper's (both species Maxwellian) or the
+#: first-order Sonine one with the fourth cumulants a2, a2_0 (runtime.nongaussian, issue 17)
+REFERENCE_STATES = ("gaussian", "sonine")
+
+
+def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2, method="auto", scene="full", reference_state="gaussian"):
     """All outputs of the general d = 3 scene (see :mod:`sonine_gen.generated.tracer_d3`).
 
     Parameters broadcast like numpy arrays: ``mu`` = m0/m, ``omega`` = sigma0/sigma,
@@ -96,9 +101,20 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2, method="auto", scene="
     of the N-th orders only ``Lambda_N``, ``Lambda_g_N``, ``D0_N``, ``DT_N``, ``D_N``,
     ``detT_N``, ``rateT_N`` (:data:`LAMBDA_KEYS`; what ``marginal_curve`` needs), from the
     Lambda-only generated scene, about a third of the full cost.
+
+    ``reference_state`` (:data:`REFERENCE_STATES`): ``"gaussian"`` is the paper's steady state
+    (both species Maxwellian); ``"sonine"`` solves theta, tau0 and the fourth cumulants ``a2``,
+    ``a2_0`` together (:func:`sonine_state`, docs/non_gaussian_state.md) and returns the keys
+    that are derived on it: :data:`SONINE_KEYS` and ``D0_n``, ``DU_n`` for n = 1..order
+    (generated orders only).  D^T*, D* and Lambda are not formed there: their sources need
+    the state's theta and phi derivatives with the cumulants, which are not derived.
     """
     _check_order(order)
+    if reference_state not in REFERENCE_STATES:
+        raise ValueError(f"reference_state must be one of {REFERENCE_STATES}, got {reference_state!r}")
     path = _check_method(method, order, scene)
+    if reference_state == "sonine":
+        return _on_sonine_state(dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex), order, path)
     out = _general.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex)
     if order == 2:
         return out
@@ -145,6 +161,28 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict, d
         for k in res:
             res[k][(slice(0, len(r[k])),) + idx] = r[k]
     return _fill(order, out, res, dry, n_host)
+
+
+#: the keys of ``evaluate(reference_state="sonine")`` besides D0_n, DU_n (runtime.nongaussian)
+SONINE_KEYS = nongaussian.STATE_KEYS
+
+
+def _on_sonine_state(inputs: dict, order: int, path: str) -> dict:
+    """:data:`SONINE_KEYS`, ``D0_1..D0_order`` and ``DU_1..DU_order`` on the Sonine state."""
+    if path != "generated":
+        raise ValueError(f"reference_state='sonine' is formed from the generated scenes: scene='full', method "
+                         f"'auto' or 'generated', orders 1..{GENERATED_ORDER} (got path {path!r}, order {order})")
+    st = nongaussian.state(**inputs)
+    shape = st["tau0"].shape
+    flat = {k: v.ravel() for k, v in st.items()}
+    b = {k: np.broadcast_to(np.asarray(inputs[k], dtype=float), shape).ravel() for k in ("mu", "omega", "alpha0")}
+    out = dict(st)
+    d0 = nongaussian.d0_orders(flat, b["mu"], b["omega"], b["alpha0"], order) if order > 1 else [flat["D0_1"]]
+    ratio = (st["gamma0"] - st["gamma"]) / st["tau0"]  # D_U* = (gamma0* - gamma*)/tau0 D0* (see _fill)
+    for n, v in enumerate(d0, 1):
+        out[f"D0_{n}"] = v.reshape(shape)
+        out[f"DU_{n}"] = ratio * out[f"D0_{n}"]
+    return out
 
 
 def _lambda_scene(order, out, full, state, keys, host_state, dry) -> dict:
@@ -194,9 +232,14 @@ ORDER_N = {
 
 def describe(key: str) -> str:
     """What an output key of :func:`evaluate` means (the generated ``OUTPUTS``; the N-th
-    order keys take the meaning of their second-order key, or of :data:`ORDER_N`)."""
+    order keys take the meaning of their second-order key, or of :data:`ORDER_N`; a2, a2_0:
+    runtime.nongaussian.CUMULANTS)."""
     if key in _general.OUTPUTS:
         return _general.OUTPUTS[key]
+    if key in nongaussian.CUMULANTS:
+        return nongaussian.CUMULANTS[key]
+    if key in state_d3.OUTPUTS:
+        return state_d3.OUTPUTS[key]
     base, _, n = key.rpartition("_")
     if n.isdigit() and base in ORDER_N:
         return ORDER_N[base].format(n=n)
