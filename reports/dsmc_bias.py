@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sonine_gen.simulation.dsmc import Config, Params, Simulation, _block_steps
+from sonine_gen.simulation.dsmc import Config, Params, Simulation, _block_steps, batch_stats
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "dsmc" / "bias.json"
@@ -37,9 +37,7 @@ def one(run) -> dict:
     for k in KEYS:
         x = np.array([b[k] for b in blocks])
         out[k], out[f"{k}_err"] = float(x.mean()), float(x.std(ddof=1) / np.sqrt(len(x)))
-        out[f"{k}_err_groups_1_2_4"] = [float(x[: len(x) // g * g].reshape(-1, g).mean(1).std(ddof=1)
-                                              / np.sqrt(len(x) // g)) for g in (1, 2, 4)]
-        out[f"{k}_lag1"] = float(np.corrcoef(x[:-1], x[1:])[0, 1])
+        out.update({f"{k}_{name}": v for name, v in batch_stats(x).items()})
     return out
 
 

@@ -102,6 +102,40 @@ def grid_rows() -> list[str]:
 
 
 FIGURE = ROOT / "docs" / "figures" / "nongaussian"
+BATCH = ("theta", "tau0", "a2", "a2_0", "D0_einstein")
+
+
+def block_rows(points: list[dict]) -> list[str]:
+    """Are the block errors the errors?  Per DSMC point with the batch statistics of
+    ``simulation.dsmc.batch_stats``: the lag-1 correlation of the block means and the ratio of
+    the batch-means error of groups of 4 blocks to the block error, per quantity; then their
+    means over every point and quantity against what independent blocks give (lag1 ~ -1/n,
+    ratio ~ 1)."""
+    import numpy as np
+
+    rows, lags, ratios = [], [], []
+    for p in points:
+        if f"{BATCH[0]}_lag1" not in p:
+            continue
+        cells = []
+        for k in BATCH:
+            e1, _, e4 = p[f"{k}_err_groups_1_2_4"]
+            lags.append(p[f"{k}_lag1"])
+            ratios.append(e4 / e1)
+            cells.append(f"{p[f'{k}_lag1']:+.2f} / {e4 / e1:.2f}")
+        rows.append(f"| {p['mu']:g} | {p['alpha']:g} | {p['alpha0']:g} | {p['phi']:g} | {p['tex']:g} | "
+                    + " | ".join(cells) + " |")
+    if not rows:
+        return ["(no DSMC record carries the batch statistics yet)"]
+    n = points[0]["n_blocks"]
+    lag, rat = np.array(lags), np.array(ratios)
+    head = ["| μ | α | α0 | φ | T_ex* | " + " | ".join(f"{k}: lag1 / err4/err1" for k in BATCH) + " |",
+            "|" + "---|" * (5 + len(BATCH))]
+    tail = ["", f"Over {len(lag)} (point, quantity) pairs with {n} blocks each: mean lag-1 correlation "
+            f"{lag.mean():+.3f} ± {lag.std(ddof=1) / np.sqrt(len(lag)):.3f} (independent blocks: about −1/n = "
+            f"{-1 / n:+.3f}); mean err4/err1 {rat.mean():.3f} ± {rat.std(ddof=1) / np.sqrt(len(rat)):.3f} "
+            "(independent: about 1; correlated blocks make it grow)."]
+    return head + rows + tail
 
 
 def figure(points: list[dict]) -> None:
@@ -177,7 +211,7 @@ def main() -> None:
         "",
         *_chi2_lines(chi2),
         "",
-        "## Strong inelasticity: α = 0.5 (`docs/dsmc/strong.json`, `python -m reports.dsmc_strong`)",
+        "## Strong inelasticity: α = 0.5 and 0.7 (`docs/dsmc/strong.json`, `python -m reports.dsmc_strong`)",
         "",
         "| " + " | ".join(head) + " |",
         "|" + "---|" * cols,
@@ -213,6 +247,10 @@ def main() -> None:
            "| D0* | " + " | ".join(f"{v:.2f}" for v in d0s_chi2.values()) + " |"] if strong else ["(not run)"]),
         "",
         "![a2, a2,0 and the residuals](figures/nongaussian.png)",
+        "",
+        "## Are the block errors the errors? (the α = 0.5 and 0.7 runs)",
+        "",
+        *block_rows(strong),
         "",
         "## Theory on the issue's grid (φ = 0.2)",
         "",

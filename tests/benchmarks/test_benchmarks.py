@@ -12,8 +12,8 @@ def test_bench_evaluate_runs_tiny(tmp_path):
 
     rows = bench_evaluate.main(["--points", "300", "--repeats", "1", "--mp-points", "2", "--csv", str(tmp_path / "s.csv")])
     names = [n for n, _ in rows]
-    assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 11
-    assert "hand-written numpy (paper)" in names
+    assert names[0] == "generated numpy" and any("cse=True" in n for n in names) and len(rows) == 13
+    assert "hand-written numpy (paper)" in names and "Sonine steady state (a2, a2_0)" in names
     assert "compiled C -O3" in names and "compiled C -O3 -march=native" in names
     assert "compiled C -O3, libm pow" in names
     # the recorded float64 errors against 50 digits: generated and compiled at rounding level,

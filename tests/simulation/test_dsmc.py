@@ -133,3 +133,21 @@ def test_relaxation_rate_of_theta_elastic():
     assert abs(r["rate"] / want - 1) < 0.25 and np.isfinite(r["rate_err"])
     with pytest.raises(ValueError, match="mode"):
         dsmc.relaxation(p, mode="x")
+
+
+def test_batch_stats_tells_independent_from_correlated_blocks():
+    """Batch means of iid block values stay flat with the grouping and their lag-1 correlation is
+    ~0; for an AR(1) series with coefficient 0.8 the grouped error grows (towards
+    sqrt((1 + 0.8)/(1 - 0.8)) = 3 for long groups) and lag1 is ~0.8."""
+    from sonine_gen.simulation.dsmc import batch_stats
+
+    rng = np.random.default_rng(0)
+    iid = batch_stats(rng.normal(size=4000))
+    e1, e2, e4 = iid["err_groups_1_2_4"]
+    assert abs(e4 / e1 - 1) < 0.1 and abs(iid["lag1"]) < 0.05
+    ar = np.zeros(4000)
+    for i in range(1, 4000):
+        ar[i] = 0.8 * ar[i - 1] + rng.normal()
+    cor = batch_stats(ar)
+    e1, e2, e4 = cor["err_groups_1_2_4"]
+    assert e1 < e2 < e4 and e4 / e1 > 1.7 and abs(cor["lag1"] - 0.8) < 0.05
