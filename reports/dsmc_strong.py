@@ -14,7 +14,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from sonine_gen.simulation.dsmc import Config, Params, ensemble
+from tqdm import tqdm
+
+from sonine_gen.simulation.dsmc import Config, Params, run
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "dsmc" / "strong.json"
@@ -37,16 +39,21 @@ def _key(p: dict) -> tuple:
 
 
 def main() -> None:
-    """Runs the points not yet in docs/dsmc/strong.json (resumable: finished points are kept)."""
+    """Runs the points not yet in docs/dsmc/strong.json, two at a time, and rewrites the file as
+    each one finishes (resumable: an interrupted campaign keeps its finished points)."""
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
     done = {_key(r): r for r in json.loads(OUT.read_text())} if OUT.exists() else {}
     todo = [(i, p) for i, p in enumerate(POINTS) if _key(p) not in done]
-    runs = [(Params(**p), Config(n_grains=2000, n_tracers=10000, dt=0.02, n_blocks=20, seed=200 + i)) for i, p in todo]
-    for r in ensemble(runs, scheduler="processes") if runs else []:
-        done[_key(r)] = r
-    res = [done[_key(p)] for p in POINTS if _key(p) in done]
-    OUT.write_text(json.dumps(res, indent=1) + "\n")
-    for r in res:
-        print({k: r[k] for k in ("mu", "alpha", "alpha0", "phi", "tex", "theta", "tau0", "a2", "a2_0", "wall_s")})
+    with ProcessPoolExecutor(2) as ex:
+        futures = [ex.submit(run, Params(**p), Config(n_grains=2000, n_tracers=10000, dt=0.02, n_blocks=20,
+                                                       seed=200 + i), progress=False) for i, p in todo]
+        for f in tqdm(as_completed(futures), total=len(futures), desc="dsmc runs", unit="run"):
+            r = f.result()
+            done[_key(r)] = r
+            OUT.write_text(json.dumps([done[_key(p)] for p in POINTS if _key(p) in done], indent=1) + "\n")
+            print({k: r[k] for k in ("mu", "alpha", "alpha0", "phi", "tex", "theta", "tau0", "a2", "a2_0", "wall_s")},
+                  flush=True)
 
 
 if __name__ == "__main__":

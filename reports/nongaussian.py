@@ -14,6 +14,7 @@ mpmath; the closures (chi, chi0, R, R0, lambda) are the reference's.
 from __future__ import annotations
 
 import json
+import math
 from functools import lru_cache
 from pathlib import Path
 
@@ -129,12 +130,15 @@ def block_rows(points: list[dict]) -> list[str]:
         return ["(no DSMC record carries the batch statistics yet)"]
     n = points[0]["n_blocks"]
     lag, rat = np.array(lags), np.array(ratios)
+    c4 = (lambda k: math.sqrt(2 / (k - 1)) * math.exp(math.lgamma(k / 2) - math.lgamma((k - 1) / 2)))
+    expect = c4(n // 4) / c4(n)  # E[s]/sigma of a standard deviation from k values is c4(k)
     head = ["| μ | α | α0 | φ | T_ex* | " + " | ".join(f"{k}: lag1 / err4/err1" for k in BATCH) + " |",
             "|" + "---|" * (5 + len(BATCH))]
     tail = ["", f"Over {len(lag)} (point, quantity) pairs with {n} blocks each: mean lag-1 correlation "
             f"{lag.mean():+.3f} ± {lag.std(ddof=1) / np.sqrt(len(lag)):.3f} (independent blocks: about −1/n = "
             f"{-1 / n:+.3f}); mean err4/err1 {rat.mean():.3f} ± {rat.std(ddof=1) / np.sqrt(len(rat)):.3f} "
-            "(independent: about 1; correlated blocks make it grow)."]
+            f"(independent: c4({n // 4})/c4({n}) = {expect:.3f}, the bias of a standard deviation from few values; "
+            "correlated blocks make it grow)."]
     return head + rows + tail
 
 
