@@ -20,7 +20,32 @@ import json
 import sys
 
 DEFAULTS = {"mu": 4.0, "omega": 2.0, "alpha": 0.8, "alpha0": 0.8, "phi": 0.1, "tex": 0.1}
+#: the key of ``--json`` output that names the values that are not finite (printed as null)
+NON_FINITE = "non_finite"
 
+
+def _non_finite(record: dict) -> dict[str, str]:
+    """{key: "nan" | "inf" | "-inf"} of the float values of ``record`` that are not finite, with
+    one stderr warning naming them (the generated code's own overflow warnings are silenced
+    by the callers: this one says it once)."""
+    import math
+
+    bad = {k: repr(v) for k, v in record.items() if isinstance(v, float) and not math.isfinite(v)}
+    if bad:
+        print(f"sonine-gen: warning: not finite at this point (outside the tested domain?): {', '.join(bad)}",
+              file=sys.stderr)
+    return bad
+
+
+def _json(record: dict) -> str:
+    """``record`` as strict JSON: a float that is NaN or infinite becomes null and the key
+    :data:`NON_FINITE` maps it to "nan", "inf" or "-inf" (JSON has no such numbers; json.dumps
+    would print NaN / Infinity)."""
+    bad = _non_finite(record)
+    out = {k: None if k in bad else v for k, v in record.items()}
+    if bad:
+        out[NON_FINITE] = bad
+    return json.dumps(out, allow_nan=False)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -89,7 +114,7 @@ def _dsmc(args) -> int:
         with open(args.out, "w") as fh:
             json.dump(rec, fh, indent=1)
     if args.json:
-        print(json.dumps(rec))
+        print(_json(rec))
         return 0
     print(f"DSMC {', '.join(f'{k}={v:g}' for k, v in vars(p).items())}: N={c.n_grains}, N0={c.n_tracers}, "
           f"dt={c.dt} tau_c, {rec['n_blocks']} blocks of {rec['block_length_tau_c']:.3g} tau_c, {rec['wall_s']} s")
@@ -116,7 +141,7 @@ def _segregation(args) -> int:
         for msg in warnings({"relax_ratio": res["relax_ratio"], "detT_1": res["detT_1"]}):
             print(f"sonine-gen: warning: {msg}", file=sys.stderr)
     if args.json:
-        print(json.dumps(values))
+        print(_json(values))
         return 0
     print(f"segregation ({ref}): " + ", ".join(f"{k}={v:g}" for k, v in params.items() if not (args.dry and k == "tex"))
           + f", g*={args.g:g}")
@@ -160,15 +185,18 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError as exc:
             print(f"sonine-gen: error: {exc}", file=sys.stderr)
             return 2
+    import numpy as np
+
     try:
-        if args.lam is not None:
-            params = {k: getattr(args, k) for k in ("mu", "omega", "alpha", "alpha0")} | {"lam": args.lam}
-            out = sonine_gen.evaluate_dilute(**params)
-            scene = "tracer_dilute_d3"
-        else:
-            params = {k: getattr(args, k) for k in DEFAULTS}
-            out = sonine_gen.evaluate(**params, order=args.order, reference_state=args.reference_state)
-            scene = "tracer_d3" if args.reference_state == "gaussian" else "tracer_d3 on the Sonine state"
+        with np.errstate(all="ignore"):  # overflow far outside the tested domain: reported by _non_finite
+            if args.lam is not None:
+                params = {k: getattr(args, k) for k in ("mu", "omega", "alpha", "alpha0")} | {"lam": args.lam}
+                out = sonine_gen.evaluate_dilute(**params)
+                scene = "tracer_dilute_d3"
+            else:
+                params = {k: getattr(args, k) for k in DEFAULTS}
+                out = sonine_gen.evaluate(**params, order=args.order, reference_state=args.reference_state)
+                scene = "tracer_d3" if args.reference_state == "gaussian" else "tracer_d3 on the Sonine state"
     except ValueError as exc:
         print(f"sonine-gen: error: {exc}", file=sys.stderr)
         return 2
@@ -179,8 +207,9 @@ def main(argv: list[str] | None = None) -> int:
         for msg in warnings(out, order=None if args.lam is not None else args.order):
             print(f"sonine-gen: warning: {msg}", file=sys.stderr)
     if args.json:
-        print(json.dumps(values))
+        print(_json(values))
         return 0
+    _non_finite(values)
     print(f"scene {scene}: " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
     width = max(map(len, values))
     for k, v in values.items():

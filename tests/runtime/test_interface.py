@@ -122,3 +122,41 @@ def test_console_script_installed():
     exe = shutil.which("sonine-gen") or str(__import__("pathlib").Path(sys.executable).with_name("sonine-gen"))
     res = subprocess.run([exe, "eval", "--json"], capture_output=True, text=True)
     assert res.returncode == 0 and "D0_2" in json.loads(res.stdout)
+
+
+def _strict(text):
+    """json.loads that refuses NaN and Infinity (Python's accepts them; JSON has no such numbers)."""
+    import json
+
+    def refuse(name):
+        raise ValueError(f"not JSON: {name}")
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_cli_json_is_strict_where_outputs_overflow(capsys):
+    """Far outside the tested domain (mu = 1e300) 15 outputs overflow: they are printed as null,
+    named under "non_finite" and in one stderr warning, with no numpy RuntimeWarning."""
+    import warnings
+
+    import numpy as np
+
+    from sonine_gen.cli import NON_FINITE, main
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a numpy RuntimeWarning would fail the call
+        assert main(["eval", "--mu", "1e300", "--json"]) == 0
+    cap = capsys.readouterr()
+    got = _strict(cap.out)
+    bad = got[NON_FINITE]
+    assert bad and all(got[k] is None for k in bad) and set(bad.values()) <= {"nan", "inf", "-inf"}
+    assert "not finite" in cap.err and all(k in cap.err for k in bad)
+    finite = [k for k, v in got.items() if k != NON_FINITE and v is not None]
+    assert all(np.isfinite(got[k]) for k in finite) and "theta" in finite
+
+
+def test_cli_json_has_no_non_finite_key_inside_the_domain(capsys):
+    from sonine_gen.cli import NON_FINITE, main
+
+    assert main(["eval", "--json"]) == 0
+    got = _strict(capsys.readouterr().out)
+    assert NON_FINITE not in got and all(v is not None for v in got.values())
