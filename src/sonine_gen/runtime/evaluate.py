@@ -104,7 +104,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2, method="auto", scene="
 
     ``reference_state`` (:data:`REFERENCE_STATES`): ``"gaussian"`` is the paper's steady state
     (both species Maxwellian); ``"sonine"`` solves theta, tau0 and the fourth cumulants ``a2``,
-    ``a2_0`` together (:func:`sonine_state`, docs/non_gaussian_state.md) and returns the keys
+    ``a2_0`` together (:func:`sonine_gen.runtime.nongaussian.state`, docs/non_gaussian_state.md) and returns the keys
     that are derived on it: :data:`SONINE_KEYS` and ``D0_n``, ``DU_n`` for n = 1..order
     (generated orders only).  D^T*, D* and Lambda are not formed there: their sources need
     the state's theta and phi derivatives with the cumulants, which are not derived.
