@@ -133,7 +133,22 @@ class CompiledEvaluator:
         missing = [k for k in names if k not in given]
         if missing:
             raise TypeError(f"evaluate() missing argument(s): {', '.join(missing)}")
-        arrays, shape = _prepare(self.PARAMS, self.INTERVALS, given)
+        return self._run(*_prepare(self.PARAMS, self.INTERVALS, given))
+
+    evaluate = __call__
+
+    def unchecked(self, **arrays):
+        """As :meth:`__call__` (keywords only, all inputs) for inputs validated upstream: no
+        range checks (the runtime passes the generated steady state, infinite at its poles, as
+        it is)."""
+        missing = [k for k in self.PARAMS if k not in arrays]
+        if missing or len(arrays) != len(self.PARAMS):
+            raise TypeError(f"unchecked() needs exactly the inputs {', '.join(self.PARAMS)}")
+        shape = np.broadcast_shapes(*(np.shape(v) for v in arrays.values()))
+        return self._run({k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in arrays.items()}, shape)
+
+    def _run(self, arrays: dict, shape: tuple) -> dict:
+        names = list(self.PARAMS)
         n = int(np.prod(shape, dtype=np.int64))
         ins = [np.ascontiguousarray(arrays[k], dtype=np.float64).reshape(-1) for k in names]
         outs = [np.empty(n, dtype=np.float64) for _ in self.OUTPUT_KEYS]
@@ -144,8 +159,6 @@ class CompiledEvaluator:
             what = self.ROOTS[rc - 1] if 0 < rc <= len(self.ROOTS) else f"code {rc}"
             raise RuntimeError(f"Newton iteration did not converge ({what})")
         return {k: a.reshape(shape) for k, a in zip(self.OUTPUT_KEYS, outs)}
-
-    evaluate = __call__
 
 
 def load_source(source: str, *, native: bool = False, cache: str | Path | None = None) -> CompiledEvaluator:
