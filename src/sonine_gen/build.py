@@ -22,7 +22,7 @@ import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 from derivations import host_sonine, scenes, sonine_tables, tracer_orders  # noqa: E402
-from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module, orders_c, orders_module, table_module  # noqa: E402
+from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module, orders_c, orders_full_c, orders_module, table_module  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 PRODUCER = "sonine_gen.build (sonine_gen.engine.printers)"
@@ -62,11 +62,12 @@ def main(argv: list[str] | None = None) -> int:
         head = numpy_module.HEADER.format(producer=PRODUCER, scene=name, sympy_version=sympy.__version__)
         tex = latex_sheet.tex_comment(head) + sh.section(scene, title)
         changed.append(write(out / f"{name}.tex", tex))
-    tables = table_module.table_module("sonine_tables_d3", sonine_tables.DOC, sonine_tables.tables(3), PRODUCER)
-    changed.append(write(out / "sonine_tables_d3.py", tables))
-    tables = table_module.table_module("host_tables_d3", host_sonine.DOC, host_sonine.tables(3), PRODUCER)
-    changed.append(write(out / "host_tables_d3.py", tables))
-    changed.extend(_orders(out, orders))
+    sonine, host = sonine_tables.tables(3), host_sonine.tables(3)
+    changed.append(write(out / "sonine_tables_d3.py",
+                         table_module.table_module("sonine_tables_d3", sonine_tables.DOC, sonine, PRODUCER)))
+    changed.append(write(out / "host_tables_d3.py",
+                         table_module.table_module("host_tables_d3", host_sonine.DOC, host, PRODUCER)))
+    changed.extend(_orders(out, orders, sonine, host))
     pool.shutdown()
     head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
     changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in scenes.SCENES], head)))
@@ -74,9 +75,11 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _orders(out: Path, pending) -> list[bool]:
+def _orders(out: Path, pending, sonine: dict, host: dict) -> list[bool]:
     """The N-th Sonine modules (issue 16): kernel, exact moment tables (``pending``: their
-    computation in a second process, started with the scenes), three scenes."""
+    computation in a second process, started with the scenes), three scenes, and the C
+    versions of the D0*-only scene and of the full (and Lambda-only) one, which also needs the
+    Fokker-Planck and Gram tables ``sonine`` and the host's ``host``."""
     import time
 
     N = tracer_orders.N_ORDERS
@@ -90,6 +93,8 @@ def _orders(out: Path, pending) -> list[bool]:
     drift, diffusion = sonine_tables.fokker_planck_unit(N, 3)
     c_src = orders_c.d0_c_source(tab["J"], N, drift, diffusion, PRODUCER)  # the compiled D0*-only scene
     changed.append(write(out / f"{orders_c.SCENE}.c", c_src))
+    c_src = orders_full_c.full_c_source(tab, N, sonine, host, PRODUCER)  # the compiled full / Lambda-only scene
+    changed.append(write(out / f"{orders_full_c.SCENE}.c", c_src))
     return changed + [write(out / f"{s}.py", orders_module.scene_module(s, N, PRODUCER)) for s in orders_module.SCENES]
 
 
