@@ -21,10 +21,12 @@ N = GENERATED_ORDER
 def test_every_order_is_the_exact_engine_at_the_corners(name):
     """Every output at every generated order 1..N within 1e-12 of the 40-digit engine, in the
     measures of validation.orders_accuracy (relative to the term sizes where a coefficient changes
-    sign); <= 6e-15 seen (python -m sonine_gen.validation.orders_accuracy)."""
-    err = corner_errors(CORNERS[name], N)
-    for k, v in err.items():
-        assert max(v) < 1e-12, (name, k, v)
+    sign), from the numpy scenes and from their compiled C version (one reference for both);
+    <= 6.1e-15 seen for either (python -m sonine_gen.validation.orders_accuracy)."""
+    for method in ("auto", "compiled"):
+        err = corner_errors(CORNERS[name], N, method)
+        for k, v in err.items():
+            assert max(v) < 1e-12, (name, method, k, v)
 
 
 @pytest.mark.parametrize("name", ["light", "generic", "equivalent"])

@@ -28,18 +28,24 @@ MAX_ORDER = sonine_tables_d3.LAGUERRE.shape[0]
 #: highest order of the generated N-th Sonine scenes (derivations/tracer_orders.N_ORDERS)
 GENERATED_ORDER = tracer_orders_d3.N_ORDERS
 #: how ``evaluate(order=N)`` forms the N-th orders: the generated scenes, the per-point
-#: quadrature of the matrix elements (the independent check), or the generated ones where
-#: they exist and the quadrature, with a warning, above them
-METHODS = ("auto", "generated", "quadrature")
+#: quadrature of the matrix elements (the independent check), the generated ones where
+#: they exist and the quadrature, with a warning, above them, or the generated scenes'
+#: compiled C version (runtime.compiled_orders; needs a C compiler, suspension only)
+METHODS = ("auto", "generated", "quadrature", "compiled")
 
 
 def _check_method(method, order, scene="full") -> str:
     """The path of :func:`_higher_orders` for ``method`` at ``order`` ("generated",
-    "generated-lambda" or "quadrature"; ValueError if none)."""
+    "generated-lambda", "compiled", "compiled-lambda" or "quadrature"; ValueError if none)."""
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     if scene not in SCENES:
         raise ValueError(f"scene must be one of {SCENES}, got {scene!r}")
+    if method == "compiled":
+        if order > GENERATED_ORDER:
+            raise ValueError(f"order {order}: method='compiled' exists for the generated orders 1..{GENERATED_ORDER}; "
+                             f"orders {GENERATED_ORDER + 1}..{MAX_ORDER} need method='quadrature'")
+        return "compiled-lambda" if scene == "lambda" else "compiled"
     if scene == "lambda":
         if method == "quadrature" or order > GENERATED_ORDER:
             raise ValueError(f"scene='lambda' is the generated Lambda-only scene: orders 1..{GENERATED_ORDER}, "
@@ -99,7 +105,11 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2, method="auto", scene="
     tens of microseconds per point) and higher ones from the per-point quadrature of
     :mod:`sonine_gen.runtime.higher_order` with a warning; ``"generated"`` raises ValueError
     above ``GENERATED_ORDER``; ``"quadrature"`` always takes the quadrature (the independent
-    check of the generated scenes; seconds per point).  ``scene="lambda"`` (:data:`SCENES`):
+    check of the generated scenes; seconds per point); ``"compiled"`` takes the generated
+    orders from their C version (``generated/tracer_orders_d3.c``, compiled with the system C
+    compiler on first use and cached; :mod:`sonine_gen.runtime.compiled_orders`): the same
+    numbers to ~1e-15, about half the cost at N = 8 (docs/nth_order_scenes.md), suspension
+    only.  ``scene="lambda"`` (:data:`SCENES`):
     of the N-th orders only ``Lambda_N``, ``Lambda_g_N``, ``D0_N``, ``DT_N``, ``D_N``,
     ``detT_N``, ``rateT_N`` (:data:`LAMBDA_KEYS`; what ``marginal_curve`` needs), from the
     Lambda-only generated scene, about a third of the full cost.
@@ -157,6 +167,8 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict, d
         state = {**state, **{k: np.zeros(shape) for k in ("gamma", "gamma0", "Delta_theta0")}, "theta": np.ones(shape)}
     if path == "generated-lambda":
         return _lambda_scene(order, out, full, state, keys, host_state, dry)
+    if path.startswith("compiled"):
+        return _compiled(order, out, full, state, host_state, dry, path == "compiled")
     vectors = host.solve_orders(range(2, n_host + 1), alpha=full["alpha"], **host_state, dry=dry) if n_host > 1 else {}
     if path == "generated":
         st = {k: state[k] for k in keys}
@@ -208,6 +220,25 @@ def _lambda_scene(order, out, full, state, keys, host_state, dry) -> dict:
     gen = lambda_orders_d3.evaluate_unchecked(**{k: full[k] for k in ("mu", "omega", "alpha0", "phi")}, **st, host=vectors,
                                     order=order, dry=dry)
     out.update(gen)
+    return out
+
+
+def _compiled(order, out, full, state, host_state, dry, all_orders) -> dict:
+    """``out`` with the N-th orders of the compiled C scene (runtime.compiled_orders): every
+    order as :func:`_fill`, or the Lambda-only scene's keys at ``order``."""
+    if dry:
+        raise ValueError("method='compiled' is the suspension's scene; the dry mixture needs method 'auto' or 'generated'")
+    from sonine_gen.runtime import compiled_orders
+
+    st = dict(state)
+    st.setdefault("chi0", np.ones(out["tau0"].shape))
+    res = compiled_orders.transport(order, full, st, host_state, all_orders)
+    if all_orders:
+        return _fill(order, out, {k: [v[n] for n in range(1, order + 1)] for k, v in res.items()}, dry, order)
+    for k in ("D0", "DT", "D", "detT", "rateT"):
+        out[f"{k}_{order}"] = res[k][order]
+    out[f"Lambda_{order}"], out[f"Lambda_g_{order}"] = segregation_factors(
+        res["DT"][order], res["D0"][order], res["D"][order], state["pstar"], state["xi"])
     return out
 
 

@@ -66,18 +66,24 @@ def _orders(reference: str, order: int = 2):
     return tuple(range(1, (max(order, 2) if reference == "suspension" else order) + 1))
 
 
-def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", order=None, scene="full"):
+def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", order=None, scene="full",
+             method="auto"):
     """The outputs of the scene behind ``reference`` (tex is not used by the dry one);
     ``order=1`` may return only the first-Sonine outputs, ``order`` > 2 adds the N-th
     Sonine keys (:func:`sonine_gen.evaluate`; for the dry reference ``order`` >= 2,
     :func:`sonine_gen.evaluate_dry`), with ``scene="lambda"`` only those of order N that
-    Lambda and its validity need (the generated Lambda-only scene)."""
+    Lambda and its validity need (the generated Lambda-only scene); ``method`` as in
+    :func:`sonine_gen.evaluate` for those N-th orders."""
+    from sonine_gen.runtime.evaluate import METHODS
+
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     mod = _module(reference, order)
     kw = dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi)
     if reference == "dry" and order is not None and order > 1:
         from sonine_gen.runtime.evaluate import evaluate_dry
 
-        return evaluate_dry(**kw, order=order, scene=scene)
+        return evaluate_dry(**kw, order=order, scene=scene, method=method)
     if reference == "suspension":
         if tex is None:
             raise ValueError("tex (T_ex* > 0) is required for reference='suspension'")
@@ -85,7 +91,7 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex=None, reference="suspension", or
         if order is not None and order > 2:
             from sonine_gen.runtime.evaluate import _evaluate as evaluate_n
 
-            return evaluate_n(**kw, order=order, scene=scene)
+            return evaluate_n(**kw, order=order, scene=scene, method=method)
     return mod.evaluate(**kw)
 
 
@@ -132,7 +138,7 @@ def _negligible(out: dict, g, order: int):
 
 
 def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="suspension", order=None,
-                domain="tested") -> dict:
+                domain="tested", method="auto") -> dict:
     """Segregation factor Lambda (8.3) at g* = ``g`` (broadcasting; ``g=0``: no gravity,
     ``g=-inf``: gravity only).  Returns ``Lambda_1``, ``Lambda_2`` (first and second Sonine;
     the dry reference by default only ``Lambda_1``, its generated scene; ``order`` = N adds
@@ -143,8 +149,9 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
     relax_ratio < 1 or detT_1 <= 0, where Lambda is not meaningful:
     :func:`sonine_gen.validity`; the same rule as the marginal curves, so for |g*| -> oo
     the D^T* conditions count only where Phi != 0).  For infinite g the
-    Lambda entries are +-inf with the sign of the limit.  ``domain`` as in
-    :func:`sonine_gen.evaluate` (default "tested": ValueError outside runtime.domain.TESTED)."""
+    Lambda entries are +-inf with the sign of the limit.  ``domain`` and ``method`` (of the
+    orders > 2) as in :func:`sonine_gen.evaluate` (default "tested": ValueError outside
+    runtime.domain.TESTED; "auto")."""
     check(domain, mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex)
     g = _check_g(g)
     if order is None:
@@ -152,7 +159,7 @@ def segregation(mu, omega, alpha, alpha0, phi, tex=None, g=0.0, *, reference="su
     orders = _orders(reference, order)
     top = max(orders)
     out = evaluate(mu, omega, alpha, alpha0, phi, tex, reference,
-                   order=top if top > 2 or (reference == "dry" and top > 1) else None)
+                   order=top if top > 2 or (reference == "dry" and top > 1) else None, method=method)
     res = {}
     for k in orders:
         lam, _ = combine(out, g, k)
@@ -186,12 +193,13 @@ class MarginalCurve:
 
 
 def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, reference="suspension",
-                   mu_range=(0.05, 50.0), n_mu=400, iterations=64, domain="tested") -> MarginalCurve:
+                   mu_range=(0.05, 50.0), n_mu=400, iterations=64, domain="tested", method="auto") -> MarginalCurve:
     """Every point of Lambda = 0 (8.4) on the lines sigma0/sigma = const of ``omega``, for
     m0/m in ``mu_range`` (log grid of ``n_mu`` points), classified as described in the
     module docstring; zeros are linked into branches by continuity in ln m0/m.  ``domain`` as
     in :func:`sonine_gen.evaluate`: by default ``mu_range`` and the other inputs must lie in
-    the tested float64 domain (runtime.domain.TESTED)."""
+    the tested float64 domain (runtime.domain.TESTED).  ``method`` as in
+    :func:`sonine_gen.evaluate` ("compiled": the C Lambda-only scene at the N-th orders)."""
     _orders(reference, order)  # ValueError naming the range of order
     lo_mu, hi_mu = mu_range
     if not 0 < lo_mu < hi_mu:
@@ -204,7 +212,7 @@ def marginal_curve(omega, *, alpha, alpha0, phi, tex=None, g=0.0, order=1, refer
     scene = _lambda_scene(reference, order)
 
     def lam_at(om, m):
-        out = evaluate(m, om, alpha, alpha0, phi, tex, reference=reference, order=order, scene=scene)
+        out = evaluate(m, om, alpha, alpha0, phi, tex, reference=reference, order=order, scene=scene, method=method)
         lam, res = combine(out, g, order)
         dens = denominators(out, order)
         return out, regularised(lam, dens), lam, res, dens

@@ -10,6 +10,8 @@ its two terms (|xi| scale_T + |(D0* + D*) p*|)/|xi D0*| (8.3).
 
 from __future__ import annotations
 
+import functools
+
 import mpmath as mp
 
 import sonine_gen
@@ -27,15 +29,12 @@ CORNERS = {
 }
 
 
-def corner_errors(p: dict, N: int) -> dict:
-    """{quantity: [error at order n for n = 1..N]} of ``evaluate(**p, order=N)`` (the generated
-    scenes) in the measures of the module docstring."""
-    s = state_d3.evaluate(**p)
-    h = host_d3.evaluate(alpha=p["alpha"], phi=p["phi"], tex=p["tex"])
-    st, hst = {k: float(s[k]) for k in higher_order.STATE_KEYS}, {k: float(h[k]) for k in host.STATE_KEYS}
-    out = sonine_gen.evaluate(**p, order=N)
-    m = transport_orders_mp(N, hst, mu=p["mu"], omega=p["omega"], alpha=p["alpha"], alpha0=p["alpha0"], phi=p["phi"],
-                            **st)
+def corner_errors(p: dict, N: int, method: str = "auto") -> dict:
+    """{quantity: [error at order n for n = 1..N]} of ``evaluate(**p, order=N, method=method)``
+    (the generated scenes, or with "compiled" their C version) in the measures of the module
+    docstring."""
+    st, m = _reference(tuple(p.items()), N)
+    out = sonine_gen.evaluate(**p, order=N, method=method)
     scale_T = abs(st["tau0"] + st["theta"] * st["Delta_theta0"]) + p["mu"] * st["pstar"]
     err = {k: [] for k in ("D0", "DT", "D", "Lambda")}
     with mp.workdps(40):
@@ -51,14 +50,28 @@ def corner_errors(p: dict, N: int) -> dict:
     return err
 
 
+@functools.lru_cache(maxsize=None)
+def _reference(items: tuple, N: int):
+    """(the float64 steady state, the 40-digit orders 1..N of transport_orders_mp) at a corner
+    (cached: every method is measured against the same reference)."""
+    p = dict(items)
+    s = state_d3.evaluate(**p)
+    h = host_d3.evaluate(alpha=p["alpha"], phi=p["phi"], tex=p["tex"])
+    st, hst = {k: float(s[k]) for k in higher_order.STATE_KEYS}, {k: float(h[k]) for k in host.STATE_KEYS}
+    m = transport_orders_mp(N, hst, mu=p["mu"], omega=p["omega"], alpha=p["alpha"], alpha0=p["alpha0"], phi=p["phi"],
+                            **st)
+    return st, m
+
+
 def main() -> None:
     from sonine_gen.runtime.evaluate import GENERATED_ORDER as N
 
-    print(f"| corner | D0* | D^T* | D* | Lambda |  (largest error over orders 1..{N})")
-    print("|---|---|---|---|---|")
-    for name, p in CORNERS.items():
-        e = corner_errors(p, N)
-        print(f"| {name} | " + " | ".join(f"{max(e[k]):.1e}" for k in ("D0", "DT", "D", "Lambda")) + " |")
+    for method in ("auto", "compiled"):
+        print(f"\nmethod={method!r}\n| corner | D0* | D^T* | D* | Lambda |  (largest error over orders 1..{N})")
+        print("|---|---|---|---|---|")
+        for name, p in CORNERS.items():
+            e = corner_errors(p, N, method)
+            print(f"| {name} | " + " | ".join(f"{max(e[k]):.1e}" for k in ("D0", "DT", "D", "Lambda")) + " |")
 
 
 if __name__ == "__main__":
