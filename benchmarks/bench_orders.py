@@ -6,6 +6,8 @@ Contenders, all in this process, on the same box points (``bench_evaluate.sample
   the generated full scene ``tracer_orders_d3``), on 10^5 points;
 * ``evaluate(order=N, scene="lambda")``: only what Lambda[N] and its validity need (the
   Lambda-only scene, host at order N);
+* both with ``method="compiled"``: the C version of the two scenes
+  (``generated/tracer_orders_d3.c``, host solves included; compile excluded);
 * the D0*-only scene ``d0_orders_d3`` on the generated steady state, and at the tables'
   highest order its compiled C version (``compiled.load("d0_orders_d3")``, compile excluded);
 * ``evaluate(order=N, method="quadrature")``: today's per-point path (float64 quadrature of the
@@ -60,14 +62,14 @@ def _d0_compiled(pts):
                                           theta=s["theta"], gamma0=s["gamma0"], chi0=s["chi0"])
 
 
-def phase_diagram_seconds(order: int) -> float:
+def phase_diagram_seconds(order: int, method: str = "auto") -> float:
     """Wall time of ``marginal_curve`` on Fig. 17's plane at ``order`` (one run)."""
     from reports.paper_figures import MU_RANGE, OMEGA, PHASE, PHASE_TEX
 
     alpha, phis, g = PHASE[17]
     t = time.perf_counter()
     sonine_gen.marginal_curve(OMEGA, alpha=alpha, alpha0=alpha, phi=phis[0], tex=PHASE_TEX, g=g, order=order,
-                              mu_range=MU_RANGE)
+                              mu_range=MU_RANGE, method=method)
     return time.perf_counter() - t
 
 
@@ -84,6 +86,9 @@ def main(argv=None):
         quad = _median(lambda: sonine_gen.evaluate(**few, order=N, method="quadrature"), 1) / a.quad_points
         for name, fn in (("evaluate(order=N), all orders", lambda: sonine_gen.evaluate(**pts, order=N)),
                          ("evaluate(order=N, scene='lambda')", lambda: sonine_gen.evaluate(**pts, order=N, scene="lambda")),
+                         ("all orders, method='compiled'", lambda: sonine_gen.evaluate(**pts, order=N, method="compiled")),
+                         ("scene='lambda', method='compiled'",
+                          lambda: sonine_gen.evaluate(**pts, order=N, scene="lambda", method="compiled")),
                          ("D0*-only scene (d0_orders_d3)", lambda: _d0_scene(pts, N))):
             t = _median(fn, a.repeats) / a.points
             rows.append((N, name, t, quad / t))
@@ -91,13 +96,14 @@ def main(argv=None):
             t = _median(lambda: _d0_compiled(pts), a.repeats) / a.points
             rows.append((N, "D0*-only scene, compiled C", t, quad / t))
         rows.append((N, "quadrature path (per point)", quad, 1.0))
-    t6 = phase_diagram_seconds(6)
+    t6, t6c = phase_diagram_seconds(6), phase_diagram_seconds(6, "compiled")
     print(f"N-th Sonine orders, {a.points} box points on one core (medians of {a.repeats}); quadrature on "
           f"{a.quad_points} points")
     print(f"  {'N':>2} {'method':<36} {'us/point':>12} {'x faster than quadrature':>26}")
     for N, name, t, r in rows:
         print(f"  {N:>2} {name:<36} {t * 1e6:12.2f} {r:26.0f}")
-    print(f"  full phase diagram at N = 6 (marginal_curve, Fig. 17 plane, 75 x 400 grid + bisection): {t6:.2f} s")
+    print(f"  full phase diagram at N = 6 (marginal_curve, Fig. 17 plane, 75 x 400 grid + bisection): {t6:.2f} s, "
+          f"compiled {t6c:.2f} s")
     if a.csv:
         a.csv.parent.mkdir(parents=True, exist_ok=True)
         with open(a.csv, "w", newline="") as fh:
@@ -106,6 +112,7 @@ def main(argv=None):
             for N, name, t, r in rows:
                 w.writerow([N, name, f"{t:.4e}", f"{r:.1f}", a.quad_points if "quadrature" in name else a.points])
             w.writerow([6, "phase diagram (marginal_curve, Fig. 17 plane)", f"{t6:.4e}", "", 75 * 400])
+            w.writerow([6, "phase diagram, method='compiled'", f"{t6c:.4e}", "", 75 * 400])
         print(f"  wrote {a.csv}")
     return rows
 
