@@ -46,6 +46,7 @@ test: check-generated tex-deps
 bench: generated
 	$(PY) -m benchmarks.bench_evaluate --csv docs/figures/speed_accuracy.csv
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(PY) -m benchmarks.bench_orders --csv docs/figures/orders_bench.csv
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(PY) -m benchmarks.bracket_sums --csv docs/figures/bracket_sums.csv
 
 accuracy: generated
 	$(PY) -m benchmarks.accuracy

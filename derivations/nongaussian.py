@@ -72,11 +72,14 @@ def _tidy(e):
 
 
 @lru_cache(maxsize=None)
-def host_rates(bilinear: bool = False) -> dict[str, sp.Expr]:
-    """zeta* (2.17 with a2) and C4* of the grains per chi, in general d, linear in a2
+def host_rates(bilinear: bool = False, dim: int | None = None) -> dict[str, sp.Expr]:
+    """zeta* (2.17 with a2) and C4* of the grains per chi, in general d (``dim``: in that
+    dimension, substituted before the gamma functions are simplified: the bilinear rates in
+    general d cost SymPy's multivariate factorisation minutes, at random), linear in a2
     (``bilinear``: with the a2^2 of the product of the two grains' corrections)."""
-    zeta = -_host_J(lambda V: V.sq(), bilinear) / d
-    C4 = _host_J(lambda V: V.sq() ** 2, bilinear) / (d * (d + 2))
+    at = (lambda e: e) if dim is None else (lambda e: e.subs(d, dim))
+    zeta = -at(_host_J(lambda V: V.sq(), bilinear)) / at(d)
+    C4 = at(_host_J(lambda V: V.sq() ** 2, bilinear)) / at(d * (d + 2))
     return {"zeta": _tidy(zeta), "C4": _tidy(C4)}
 
 
@@ -132,7 +135,7 @@ def steady_residuals(dim: int = 3, bilinear: bool = False) -> dict:
     (``sonine_gen.validation.nongaussian_mp``) is given to solve.  ``bilinear``: the rates with
     the products a2^2 and a2 a2_0 of the truncated distributions kept (reports.nongaussian_bilinear)."""
     theta, tau0, lam, lam0, chi, mu = sp.symbols("theta tau0 lam lam0 chi mu", positive=True)
-    h = {k: v.subs(d, dim) * chi for k, v in host_rates(bilinear).items()}
+    h = {k: v.subs(d, dim) * chi for k, v in host_rates(bilinear, dim if bilinear else None).items()}
     back = {M: 1 / (1 + mu), beta: mu / tau0, d: dim}
     t = {k: v.subs(back) for k, v in tracer_rates(bilinear).items()}
     g, g0 = lam / sp.sqrt(theta), lam0 / sp.sqrt(theta)

@@ -33,9 +33,22 @@ def test_bench_orders_runs_tiny(tmp_path, monkeypatch):
     monkeypatch.setattr(bench_orders.d0_orders_d3, "N_ORDERS", 3)  # time the compiled scene at the order run
     rows = bench_orders.main(["--points", "200", "--repeats", "1", "--quad-points", "1", "--csv", str(tmp_path / "o.csv")])
     assert [name for _, name, _, _ in rows] == ["evaluate(order=N), all orders", "evaluate(order=N, scene='lambda')",
+                                                "all orders, method='compiled'", "scene='lambda', method='compiled'",
                                                 "D0*-only scene (d0_orders_d3)", "D0*-only scene, compiled C",
                                                 "quadrature path (per point)"]
     with open(tmp_path / "o.csv") as fh:
         recorded = list(csv.DictReader(fh))
-    assert len(recorded) == 6 and recorded[-1]["method"].startswith("phase diagram")
+    assert len(recorded) == 9 and all(r["method"].startswith("phase diagram") for r in recorded[-2:])
     assert all(float(r["cost_s_per_point"]) > 0 for r in recorded)
+
+
+def test_bracket_sums_bench_runs_small(tmp_path):
+    """The bracket-sum comparison at order 3: every mass ratio, all three representations within
+    1e-12 there (the loss of the raw sums starts at higher orders), the cost and the CSV."""
+    from benchmarks import bracket_sums
+
+    rows = bracket_sums.main(["--order", "3", "--csv", str(tmp_path / "b.csv")])
+    assert [r[0] for r in rows] == [float(m) for m in bracket_sums.MASS_RATIOS]
+    assert all(max(r[1:]) < 1e-12 for r in rows)
+    with open(tmp_path / "b.csv") as fh:
+        assert len(list(csv.reader(fh))) == len(rows) + 2

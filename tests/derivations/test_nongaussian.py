@@ -106,7 +106,7 @@ def test_bilinear_cooling_rate_is_brilliantov_poeschel():
     """With the product a2^2 S2(c1) S2(c2) kept, the grains' cooling rate in d = 3 is
     zeta*(a2 = 0) (1 + 3 a2/16 + 9 a2^2/1024) (Brilliantov & Poeschel, Kinetic Theory of
     Granular Gases, 2004; the linear part is van Noije & Ernst's)."""
-    z = ng.host_rates(bilinear=True)["zeta"].subs(ng.d, 3)
+    z = ng.host_rates(bilinear=True, dim=3)["zeta"]
     z0 = z.coeff(ng.a2, 0)
     assert sp.simplify(z.coeff(ng.a2, 1) / z0 - sp.Rational(3, 16)) == 0
     assert sp.simplify(z.coeff(ng.a2, 2) / z0 - sp.Rational(9, 1024)) == 0
