@@ -64,6 +64,7 @@ nav:
       - DSMC campaign: dsmc/campaign.md
       - DSMC relaxation: dsmc/relaxation.md
       - Non-Gaussian DSMC table: nongaussian.md
+      - Third cumulants against the DSMC: nongaussian_a3.md
   - Using it:
       - Physical units: physical_units.md
       - Architecture: architecture.md
