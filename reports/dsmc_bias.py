@@ -8,11 +8,17 @@ and checks the block errors by batch means: the standard error of the means of 1
 consecutive blocks (a plateau if the blocks are independent) and the lag-1 correlation of the
 block means.  Writes docs/dsmc/bias.json (``python -m reports.dsmc_bias``, about 10 minutes on
 two cores; seeded, so the numbers are reproduced).
+
+``--a2``: the same check for the grains' a2 at alpha = 0.5 (mu = 8, omega = 2, alpha0 = 0.5,
+phi = 0.3, T_ex* = 10, where docs/dsmc/strong.json's a2 = 0.0123 +- 0.0007 is 2.5 sigma below
+the theory's 0.0141 with or without a3, docs/nongaussian_a3.md): five times the grains, a
+quarter of the time step; writes docs/dsmc/bias_a2.json (about 13 minutes on two cores).
 """
 
 from __future__ import annotations
 
 import json
+import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -24,12 +30,15 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "dsmc" / "bias.json"
 POINT = Params(mu=8.0, omega=2.0, alpha=0.9, alpha0=1.0, phi=0.2, tex=1.0)
 RUNS = [(10000, 0.02, 7, 20), (2000, 0.005, 8, 20), (2000, 0.02, 9, 40)]  # (grains, dt / tau_c, seed, blocks)
+POINT_A2 = Params(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.3, tex=10.0)
+RUNS_A2 = [(10000, 0.02, 11, 20), (2000, 0.005, 12, 20)]
+OUT_A2 = ROOT / "docs" / "dsmc" / "bias_a2.json"
 KEYS = ("theta", "tau0", "a2", "a2_0")
 
 
-def one(run) -> dict:
+def one(run, point=POINT) -> dict:
     n, dt, seed, nb = run
-    sim = Simulation(POINT, Config(n_grains=n, n_tracers=10000, dt=dt, n_blocks=nb, seed=seed))
+    sim = Simulation(point, Config(n_grains=n, n_tracers=10000, dt=dt, n_blocks=nb, seed=seed))
     steps = _block_steps(sim)
     sim.burn_in()
     blocks = [sim.block(steps) for _ in range(nb)]
@@ -41,12 +50,14 @@ def one(run) -> dict:
     return out
 
 
-def main() -> None:
+def main(argv=None) -> None:
+    argv = sys.argv[1:] if argv is None else argv
+    point, runs, out = (POINT_A2, RUNS_A2, OUT_A2) if "--a2" in argv else (POINT, RUNS, OUT)
     with ProcessPoolExecutor(2) as ex:
-        res = list(ex.map(one, RUNS))
-    OUT.write_text(json.dumps(res, indent=1) + "\n")
+        res = list(ex.map(one, runs, [point] * len(runs)))
+    out.write_text(json.dumps(res, indent=1) + "\n")
     for r in res:
-        print({k: r[k] for k in ("N", "dt_tau_c", "seed", "theta", "theta_err", "tau0", "tau0_err")})
+        print({k: r[k] for k in ("N", "dt_tau_c", "seed", "theta", "theta_err", "tau0", "tau0_err", "a2", "a2_err")})
 
 
 if __name__ == "__main__":
