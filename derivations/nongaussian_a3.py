@@ -42,6 +42,8 @@ from sonine_gen.engine.moments import Pair, d, pair_moment
 
 a3, a3_0 = sp.symbols("a3 a3_0", real=True)
 a2, a2_0 = ng.a2, ng.a2_0
+#: the four cumulants every rate is linear in
+CUMULANTS = (a2, a3, a2_0, a3_0)
 DIM = 3
 
 
@@ -51,7 +53,7 @@ def S3(c2):
 
 
 def _tidy(e):
-    return sp.collect(sp.expand(sp.gammasimp(sp.expand(e.subs(d, DIM)))), [a2, a3, a2_0, a3_0])
+    return sp.collect(sp.expand(sp.gammasimp(sp.expand(e.subs(d, DIM)))), CUMULANTS)
 
 
 def _host_J(psi, alpha=None):
@@ -96,8 +98,6 @@ def tracer_rates(mu, tau0, alpha0) -> dict[str, dict]:
     rates = {k: sp.expand(e) for k, e in rates.items()}  # a Mul's coeff() would be 0
     return {k: {1: sp.N(e.subs(zero), 40), **{c: sp.N(e.coeff(c), 40) for c in CUMULANTS}} for k, e in rates.items()}
 
-
-CUMULANTS = (a2, a3, a2_0, a3_0)
 
 
 def host_residuals() -> dict:
