@@ -176,15 +176,27 @@ def residuals(theta: float, a: np.ndarray, alpha: float, lam: float, chi: float,
     return out
 
 
+def _gaussian_theta(alpha, lam, chi, K) -> float:
+    """The energy equation at a = 0 (the paper's 2.18), by bisection in theta on (0, 1]: the start."""
+    f = lambda th: residuals(th, np.zeros(K - 1), alpha, lam, chi, K)[0]  # noqa: E731
+    lo, hi = 1e-12, 1.0
+    if f(hi) >= 0:  # elastic: theta = 1
+        return hi
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) > 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
 def steady_state(alpha: float, lam: float, chi: float, K: int, *, bilinear: bool = False,
-                 theta0: float = 0.9, tol: float = 1e-15) -> dict:
-    """theta and a2..aK: Newton's method on all K equations (finite-difference Jacobian in
-    theta, exact in the cumulants where the equations are linear in them)."""
+                 tol: float = 1e-15) -> dict:
+    """theta and a2..aK: Newton's method on all K equations from the Gaussian state
+    (central-difference Jacobian; steps halved while they would make theta <= 0)."""
     if K < 2:
         raise ValueError(f"K must be >= 2, got {K}")
     if not 0 < alpha <= 1:
         raise ValueError(f"alpha must be in (0, 1], got {alpha}")
-    u = np.concatenate([[theta0], np.zeros(K - 1)])
+    u = np.concatenate([[_gaussian_theta(alpha, lam, chi, K)], np.zeros(K - 1)])
     for _ in range(60):
         f = residuals(u[0], u[1:], alpha, lam, chi, K, bilinear)
         J = np.empty((K, K))
@@ -195,6 +207,8 @@ def steady_state(alpha: float, lam: float, chi: float, K: int, *, bilinear: bool
             J[:, i] = (residuals(*_split(u + e), alpha, lam, chi, K, bilinear)
                        - residuals(*_split(u - e), alpha, lam, chi, K, bilinear)) / (2 * h)
         step = np.linalg.solve(J, -f)
+        while u[0] + step[0] <= 0:
+            step = step / 2
         u = u + step
         if np.abs(step).max() < tol * max(1.0, abs(u[0])):
             break
