@@ -100,11 +100,12 @@ def tracer_rates(mu, tau0, alpha0) -> dict[str, dict]:
 
 
 
-def host_residuals() -> dict:
+def host_residuals(alpha=None) -> dict:
     """The grains' three equations of the module docstring (keys "theta", "a2", "a3") in
-    (theta, a2, a3) and the parameters (alpha, lam, chi)."""
+    (theta, a2, a3) and the parameters (alpha, lam, chi); at the exact number ``alpha`` if given
+    (then alpha is absent from the expressions)."""
     theta, lam, chi = sp.symbols("theta lam chi", positive=True)
-    h = {k: v * chi for k, v in host_rates().items()}
+    h = {k: v * chi for k, v in host_rates(alpha).items()}
     g = lam / sp.sqrt(theta)
     return {"theta": h["zeta"] - 2 * g * (1 / theta - 1),
             "a2": -4 * g * a2 + 2 * h["zeta"] + h["C4"],

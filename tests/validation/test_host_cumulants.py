@@ -53,7 +53,7 @@ def test_second_order_is_step_one(p):
 @pytest.mark.parametrize("p", POINTS)
 def test_third_order_is_step_three(p):
     lam, chi = _bath(p)
-    m = n3.host_residuals()
+    m = n3.host_residuals(sp.nsimplify(p["alpha"]))  # the engine at the exact alpha: seconds
     f = [sp.lambdify(tuple(m["unknowns"]) + tuple(m["params"]), m[k], modules="mpmath") for k in ("theta", "a2", "a3")]
     with mp.workdps(30):
         al = mp.mpf(p["alpha"])

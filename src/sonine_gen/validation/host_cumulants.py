@@ -106,11 +106,6 @@ def _poly(coeffs, x):
     return out
 
 
-def _grid(n: int):
-    x, w = np.polynomial.legendre.leggauss(n)
-    return x, w
-
-
 @lru_cache(maxsize=None)
 def collision_tables(alpha: float, K: int, bilinear: bool = False) -> dict[str, np.ndarray]:
     """Per nu and per chi: ``lin[p, k]`` (k = 0: the Maxwellian term; k = 1..K-1: a_{k+1},
@@ -118,8 +113,9 @@ def collision_tables(alpha: float, K: int, bilinear: bool = False) -> dict[str, 
     of particle 2) of the collisional rate of psi_{p+1}."""
     deg = 2 * K * (3 if bilinear else 2) + 1  # polynomial degree in each variable
     n = deg // 2 + 2
-    xl, wl = _grid(n)
-    r, wr = 0.5 * R_MAX * (_grid(2 * n + 24)[0] + 1), 0.5 * R_MAX * _grid(2 * n + 24)[1]
+    xl, wl = np.polynomial.legendre.leggauss(n)
+    xr, wr = np.polynomial.legendre.leggauss(2 * n + 24)  # |g|/2 and |G|: Gaussian weights, not exact
+    r, wr = 0.5 * R_MAX * (xr + 1), 0.5 * R_MAX * wr
     c, wc = 0.5 * (xl + 1), 0.5 * wl  # cos(s, g) on [0, 1]
     cb, wcb = xl, wl  # cos(G, g) on [-1, 1]
     az = 2 * np.pi * np.arange(deg + 1) / (deg + 1)
