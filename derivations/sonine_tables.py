@@ -53,11 +53,35 @@ def gram(n: int = N_MAX, dim: int = 3) -> list:
     return [maxwell_moment(sonine(k, v2 / 2) ** 2 * v2, sp.Rational(1, 2)).subs(d_sym, dim) for k in range(n)]
 
 
+def sonine_state_sources(n: int = N_MAX, dim: int = 3) -> tuple[list, list]:
+    """The tracer's own cumulant in the sources of 3.7 and 3.9 (issue 17).  On the Sonine state
+    f0^(0) = f0M (1 + a2_0 S2(x)) the sources B_0 = -V f0^(0) and E_0 ~ d f0^(0)/dV, projected on
+    L_k(x) V and divided by their Maxwellian k = 0 projection, are delta_k0 + a2_0 b_k and
+    delta_k0 + a2_0 u_k with (a0 = 1, x = V^2)
+
+        b_k = int f0M S2 L_k V^2 / int f0M V^2,    u_k = int f0M S2 div_V(L_k V) / d
+
+    (u_k by parts, since d/dV f0M = -2 V f0M).  S2 has degree 2, so only k = 1, 2 survive: at
+    N = 1 both sources are the Maxwellian's (4.12 and D_U* = (gamma0* - gamma*)/tau0 D0* hold
+    on any isotropic state), at N >= 2 they differ."""
+    from derivations.nongaussian import S2
+
+    one, s2 = sp.Integer(1), S2(v2).subs(d_sym, dim)
+    norm = maxwell_moment(v2, one).subs(d_sym, dim)
+    b, u = [], []
+    for k in range(n):
+        L = sonine(k, v2).subs(d_sym, dim)
+        b.append(sp.nsimplify(maxwell_moment(s2 * L * v2, one).subs(d_sym, dim) / norm))
+        u.append(sp.nsimplify(maxwell_moment(s2 * (dim * L + 2 * v2 * sp.diff(L, v2)), one).subs(d_sym, dim) / dim))
+    return b, u
+
+
 def tables(dim: int = 3) -> dict[str, list[list[sp.Expr]]]:
     """The named tables of ``generated/sonine_tables_d<dim>.py``."""
     D, F = fokker_planck_unit(N_MAX, dim)
+    b, u = sonine_state_sources(N_MAX, dim)
     return {"LAGUERRE": laguerre_coefficients(N_MAX, dim), "FP_DRIFT": D, "FP_DIFFUSION": F,
-            "GRAM": [gram(N_MAX, dim)]}
+            "GRAM": [gram(N_MAX, dim)], "SOURCE_D0_A2_0": [b], "SOURCE_DU_A2_0": [u]}
 
 
 DOC = """Exact tables of the N-th Sonine approximation, d = 3 (derivations/sonine_tables.py).
@@ -65,5 +89,7 @@ DOC = """Exact tables of the N-th Sonine approximation, d = 3 (derivations/sonin
 ``LAGUERRE[k, j]``: coefficient of x^j in L_k^(3/2)(x); ``FP_DRIFT``, ``FP_DIFFUSION``: the
 Fokker-Planck moments of 3.7 at a0 = m0 = 1 (D(a0) = FP_DRIFT/a0, F(m0) = FP_DIFFUSION/m0);
 ``GRAM[0, k]`` = int fM L_k^2 V^2 at m = T = 1 (times T0/m0 for the tracer).
+``SOURCE_D0_A2_0[0, k]``, ``SOURCE_DU_A2_0[0, k]``: the a2_0 parts of the sources of 3.7 and 3.9
+on the Sonine state, per their Maxwellian k = 0 element (``sonine_state_sources``).
 Every entry is the exact value rounded to the nearest float64; the leading n x n block is
 the table of order n."""

@@ -9,6 +9,8 @@
 ``LAGUERRE[k, j]``: coefficient of x^j in L_k^(3/2)(x); ``FP_DRIFT``, ``FP_DIFFUSION``: the
 Fokker-Planck moments of 3.7 at a0 = m0 = 1 (D(a0) = FP_DRIFT/a0, F(m0) = FP_DIFFUSION/m0);
 ``GRAM[0, k]`` = int fM L_k^2 V^2 at m = T = 1 (times T0/m0 for the tracer).
+``SOURCE_D0_A2_0[0, k]``, ``SOURCE_DU_A2_0[0, k]``: the a2_0 parts of the sources of 3.7 and 3.9
+on the Sonine state, per their Maxwellian k = 0 element (``sonine_state_sources``).
 Every entry is the exact value rounded to the nearest float64; the leading n x n block is
 the table of order n.
 """
@@ -67,3 +69,13 @@ GRAM = numpy.array([
     [3.0, 7.5, 13.125, 19.6875, 27.0703125, 35.19140625, 43.9892578125, 53.41552734375, 63.430938720703125, 74.00276184082031, 85.10317611694336, 96.70815467834473],
 ])
 GRAM.flags.writeable = False
+
+SOURCE_D0_A2_0 = numpy.array([
+    [0.0, -2.5, 4.375, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+])
+SOURCE_D0_A2_0.flags.writeable = False
+
+SOURCE_DU_A2_0 = numpy.array([
+    [0.0, 0.0, 4.375, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+])
+SOURCE_DU_A2_0.flags.writeable = False

@@ -95,9 +95,10 @@ def test_first_order_d0_of_the_kernel_is_the_closed_form():
     box = sample_box(200, seed=33)
     out = sonine_gen.evaluate(**box, order=6, reference_state="sonine")
     np.testing.assert_allclose(out["D0_1"], out["tau0"] / (out["nu1"] + out["gamma0"]), rtol=1e-15, atol=0)
-    for n in range(1, 7):
-        np.testing.assert_allclose(out[f"DU_{n}"], (out["gamma0"] - out["gamma"]) / out["tau0"] * out[f"D0_{n}"],
-                                   rtol=1e-15, atol=0)
+    # at the first order both sources are the Maxwellian's; beyond it they carry a2_0 differently
+    ratio = (out["gamma0"] - out["gamma"]) / out["tau0"]
+    np.testing.assert_allclose(out["DU_1"], ratio * out["D0_1"], rtol=1e-14, atol=0)
+    assert np.max(np.abs(out["DU_4"] / (ratio * out["D0_4"]) - 1)) > 1e-5
     # the series converges on the corrected state as on the Gaussian one (docs/order_maps.md: 1e-3 by order 6)
     assert np.max(np.abs(out["D0_6"] / out["D0_5"] - 1)) < 1e-3
 
@@ -139,3 +140,51 @@ def test_cli_reference_state(capsys):
     got = json.loads(capsys.readouterr().out)
     want = sonine_gen.evaluate(mu=4.0, omega=2.0, alpha=0.5, alpha0=0.8, phi=0.1, tex=10.0, reference_state="sonine")
     assert got["a2"] == float(want["a2"]) and got["D0_2"] == float(want["D0_2"]) and "DT_2" not in got
+
+
+def _mp_sources(n):
+    """b_k and u_k of derivations.sonine_tables.sonine_state_sources from their definitions by
+    mpmath quadrature in |V| (3-D, x = V^2, a0 = 1): int L_k V . V f0M S2 / int V^2 f0M and
+    int L_k V . d/dV (f0M S2) / int V . d/dV f0M, with the derivative taken numerically."""
+    f0M = lambda V: mp.exp(-V * V) / mp.pi ** 1.5  # noqa: E731
+    S2 = lambda V: V**4 / 2 - 5 * V**2 / 2 + mp.mpf(15) / 8  # noqa: E731
+    L = lambda k, V: mp.laguerre(k, mp.mpf(3) / 2, V * V)  # noqa: E731
+    rad = lambda g: 4 * mp.pi * mp.quad(lambda V: V**2 * g(V), [0, 4, mp.inf])  # noqa: E731
+    with mp.workdps(30):
+        norm_b = rad(lambda V: V**2 * f0M(V))
+        norm_u = rad(lambda V: V * mp.diff(f0M, V))
+        b = [rad(lambda V: L(k, V) * V**2 * f0M(V) * S2(V)) / norm_b for k in range(n)]
+        u = [rad(lambda V: L(k, V) * V * mp.diff(lambda W: f0M(W) * S2(W), V)) / norm_u for k in range(n)]
+    return [float(x) for x in b], [float(x) for x in u]
+
+
+def test_sources_on_the_sonine_state_against_their_definitions():
+    from sonine_gen.generated import sonine_tables_d3 as t
+
+    b, u = _mp_sources(5)
+    np.testing.assert_allclose(t.SOURCE_D0_A2_0[0, :5], b, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(t.SOURCE_DU_A2_0[0, :5], u, rtol=0, atol=1e-13)
+    assert not np.any(t.SOURCE_D0_A2_0[0, 3:]) and not np.any(t.SOURCE_DU_A2_0[0, 3:])
+
+
+def test_nth_order_d0_du_on_the_sonine_state_against_the_quadrature_matrix():
+    """The same systems with the runtime's quadrature matrix (higher_order.tracer_matrix, not the
+    generated tables) and the mpmath sources: D0_n and DU_n to 1e-12."""
+    from sonine_gen.runtime import higher_order
+
+    p = dict(mu=0.5, omega=0.5, alpha=0.5, alpha0=0.5, phi=0.2, tex=10.0)
+    out = sonine_gen.evaluate(**{k: np.array([v]) for k, v in p.items()}, order=6, reference_state="sonine")
+    o = {k: float(v[0]) for k, v in out.items()}
+    R = higher_order.tracer_matrix(6, mu=p["mu"], omega=p["omega"], alpha0=p["alpha0"], tau0=o["tau0"],
+                                   theta=o["theta"], gamma0=o["gamma0"], chi0=o["chi0"])
+    R[0, 0] = 3 * o["tau0"] * (o["nu1"] + o["gamma0"]) / p["mu"]
+    b, u = _mp_sources(6)
+    for n in range(1, 7):
+        e0 = np.eye(n)[0]
+        d0 = 3 * o["tau0"] ** 2 / p["mu"] * np.linalg.solve(R[:n, :n], e0 + o["a2_0"] * np.array(b[:n]))[0]
+        du = (o["gamma0"] - o["gamma"]) / o["tau0"] * 3 * o["tau0"] ** 2 / p["mu"] * np.linalg.solve(
+            R[:n, :n], e0 + o["a2_0"] * np.array(u[:n]))[0]
+        assert o[f"D0_{n}"] == pytest.approx(d0, rel=1e-12)
+        assert o[f"DU_{n}"] == pytest.approx(du, rel=1e-12)
+    # the tracer's own cumulant (a2_0 = 0.015 here) moves D0*[6] by about -0.1 %
+    assert -3e-3 < o["D0_6"] / (3 * o["tau0"] ** 2 / p["mu"] * np.linalg.solve(R, np.eye(6)[0])[0]) - 1 < -5e-4

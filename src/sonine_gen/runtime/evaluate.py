@@ -203,11 +203,12 @@ def _on_sonine_state(inputs: dict, order: int, path: str) -> dict:
     flat = {k: v.ravel() for k, v in st.items()}
     b = {k: np.broadcast_to(np.asarray(inputs[k], dtype=float), shape).ravel() for k in ("mu", "omega", "alpha0")}
     out = dict(st)
-    d0 = nongaussian.d0_orders(flat, b["mu"], b["omega"], b["alpha0"], order) if order > 1 else [flat["D0_1"]]
-    ratio = (st["gamma0"] - st["gamma"]) / st["tau0"]  # D_U* = (gamma0* - gamma*)/tau0 D0* (see _fill)
-    for n, v in enumerate(d0, 1):
-        out[f"D0_{n}"] = v.reshape(shape)
-        out[f"DU_{n}"] = ratio * out[f"D0_{n}"]
+    if order > 1:
+        d0, du = nongaussian.d0_orders(flat, b["mu"], b["omega"], b["alpha0"], order)
+    else:  # the first order's sources are the Maxwellian's on any isotropic state (4.12)
+        d0, du = [flat["D0_1"]], [((flat["gamma0"] - flat["gamma"]) / flat["tau0"]) * flat["D0_1"]]
+    for n, (v, u) in enumerate(zip(d0, du), 1):
+        out[f"D0_{n}"], out[f"DU_{n}"] = v.reshape(shape), u.reshape(shape)
     return out
 
 

@@ -121,16 +121,27 @@ def state(mu, omega, alpha, alpha0, phi, tex) -> dict[str, np.ndarray]:
     return {k: out[k].reshape(shape) for k in STATE_KEYS}
 
 
-def d0_orders(st: dict, mu, omega, alpha0, order: int) -> list[np.ndarray]:
-    """D0*[n], n = 1..order, on the Sonine state ``st`` (:func:`state`; 1-d inputs of its
-    size): the generated N-th order collision matrix (``generated/_orders.py``) at the
-    corrected theta, tau0, gamma0*, with its (0, 0) element, 3 tau0 (nu1* + gamma0*)/mu,
-    taking nu1* with the grains' a2.  Exact to first order in a2 at n = 1 (4.12); at n >= 2
-    the a2 corrections of the other elements (not derived) are left out."""
+def d0_orders(st: dict, mu, omega, alpha0, order: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """(D0*[n], D_U*[n]), n = 1..order, on the Sonine state ``st`` (:func:`state`; 1-d inputs
+    of its size).  The operator is the generated N-th order collision matrix
+    (``generated/_orders.py``) at the corrected theta, tau0, gamma0*, with its (0, 0) element,
+    3 tau0 (nu1* + gamma0*)/mu, taking nu1* with the grains' a2; the a2 corrections of its other
+    elements (not derived) are left out.  The sources of 3.7 and 3.9 carry the tracer's own
+    a2_0 (``sonine_tables_d3.SOURCE_D0_A2_0``, ``SOURCE_DU_A2_0``, exact), so at n >= 2 D_U* is
+    no longer (gamma0* - gamma*)/tau0 D0*.  Exact to first order in the cumulants at n = 1 (4.12)."""
     _orders.check_order(order, _tables.N_ORDERS)
-    tau0 = st["tau0"]
+    tau0, a2_0 = st["tau0"], st["a2_0"][:, None]
     J = _orders.moments(_tables, ("J",), order, mu, tau0, alpha0)["J"]
     R = _orders.tracer_matrix(sonine_tables_d3, J, mu=mu, omega=omega, tau0=tau0, theta=st["theta"],
                               gamma0=st["gamma0"], chi0=st["chi0"])
     R[:, 0, 0] = 3.0 * tau0 * (st["nu1"] + st["gamma0"]) / mu
-    return _orders.d0_orders(R, mu, tau0)
+    e0 = np.zeros(order)
+    e0[0] = 1.0
+    ratio = (st["gamma0"] - st["gamma"]) / tau0
+    d0, du = [], []
+    for n in range(1, order + 1):
+        src = {k: e0[:n] + a2_0 * getattr(sonine_tables_d3, k)[0, :n] for k in ("SOURCE_D0_A2_0", "SOURCE_DU_A2_0")}
+        x = {k: _orders.solve(R[:, :n, :n], v)[:, 0] for k, v in src.items()}
+        d0.append(3.0 * tau0**2 / mu * x["SOURCE_D0_A2_0"])
+        du.append(ratio * 3.0 * tau0**2 / mu * x["SOURCE_DU_A2_0"])
+    return d0, du
