@@ -18,7 +18,7 @@ import math
 from functools import lru_cache
 from pathlib import Path
 
-from sonine_gen.simulation import dsmc
+from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import nongaussian_mp
 from sonine_gen.validation.nongaussian_mp import KEYS
 
@@ -72,7 +72,7 @@ def table(points) -> tuple[list[str], dict]:
         res = reference(p)
         cells = [f"{p[k]:g}" for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")]
         for k in KEYS:
-            m, e = dsmc.measured(p, k), p[f"{k}_err"]
+            m, e = measured(p, k), p[f"{k}_err"]
             zs = [(m - float(res[s][k])) / e for s in ("gaussian", "sonine")]
             for s, z in zip(("gaussian", "sonine"), zs):
                 chi2[(s, k)].append(z * z)
@@ -188,9 +188,9 @@ def figure(points: list[dict]) -> None:
             ax[1].plot(alpha, o["a2_0"], ls, color=f"C{j}", label=f"{name}" if j == 1 else None)
     for p in points:
         c = {0.1: "C0", 1.0: "C1", 10.0: "C2", 100.0: "C3"}.get(p["tex"], "k")
-        ax[0].errorbar(p["alpha"], dsmc.measured(p, "a2"), p["a2_err"], fmt="o", ms=3, color=c)
+        ax[0].errorbar(p["alpha"], measured(p, "a2"), p["a2_err"], fmt="o", ms=3, color=c)
         if p["alpha0"] == p["alpha"] and (p["mu"], p["omega"]) in ((8.0, 2.0), (0.5, 0.5)):
-            ax[1].errorbar(p["alpha"], dsmc.measured(p, "a2_0"), p["a2_0_err"], fmt="s" if p["mu"] == 8 else "^", ms=3, color=c)
+            ax[1].errorbar(p["alpha"], measured(p, "a2_0"), p["a2_0_err"], fmt="s" if p["mu"] == 8 else "^", ms=3, color=c)
     ax[0].set(xlabel="α", ylabel="a2 (grains)", title="grains, φ = 0.2 (lines: Sonine state; points: DSMC)")
     ax[1].set(xlabel="α = α0", ylabel="a2,0 (tracer)", title="tracer, φ = 0.2")
     ax[0].legend(fontsize=7)

@@ -21,7 +21,7 @@ from tqdm import tqdm
 
 from derivations import nongaussian_a3 as n3
 from reports.nongaussian import CAMPAIGN, STRONG, reference
-from sonine_gen.simulation import dsmc
+from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import reference as ref
 
 COMPARED = ("theta", "a2", "tau0", "a2_0")
@@ -82,7 +82,7 @@ def main(argv=None) -> dict:
                 res = {"a2": one, "a3": solve(p, host_model, one)}
             for m in res:
                 for k in COMPARED:
-                    chi2[m][k] += ((dsmc.measured(p, k) - float(res[m][k])) / p[f"{k}_err"]) ** 2 / len(points)
+                    chi2[m][k] += ((measured(p, k) - float(res[m][k])) / p[f"{k}_err"]) ** 2 / len(points)
             rows.append((p, res))
         print(f"\n{name} ({path.name}, {len(points)} points)")
         print("| m0/m | ω | α | α0 | φ | T_ex* | a2 DSMC | a2 [a2] | a2 [a3] | z [a2] | z [a3] | a2_0 DSMC | a2_0 [a2] "
@@ -91,8 +91,8 @@ def main(argv=None) -> dict:
         for p, res in rows:
             cells = []
             for k in ("a2", "a2_0"):
-                z = [(dsmc.measured(p, k) - float(res[m][k])) / p[f"{k}_err"] for m in ("a2", "a3")]
-                cells += [f"{dsmc.measured(p, k):.5f} ± {p[f'{k}_err']:.5f}", f"{float(res['a2'][k]):.5f}",
+                z = [(measured(p, k) - float(res[m][k])) / p[f"{k}_err"] for m in ("a2", "a3")]
+                cells += [f"{measured(p, k):.5f} ± {p[f'{k}_err']:.5f}", f"{float(res['a2'][k]):.5f}",
                           f"{float(res['a3'][k]):.5f}", f"{z[0]:+.1f}", f"{z[1]:+.1f}"]
             cells += [f"{float(res['a3']['a3']):+.5f}", f"{float(res['a3']['a3_0']):+.5f}"]
             print(f"| {p['mu']:g} | {p['omega']:g} | {p['alpha']:g} | {p['alpha0']:g} | {p['phi']:g} | {p['tex']:g} | "

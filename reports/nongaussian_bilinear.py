@@ -15,7 +15,7 @@ from __future__ import annotations
 import json
 
 from derivations import nongaussian
-from sonine_gen.simulation import dsmc
+from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import nongaussian_mp
 from reports.nongaussian import STRONG
 
@@ -34,9 +34,9 @@ def main() -> dict:
         cells = []
         for k in KEYS:
             for b in models:
-                chi2[b][k] += ((dsmc.measured(p, k) - float(res[b][k])) / p[f"{k}_err"]) ** 2 / len(points)
+                chi2[b][k] += ((measured(p, k) - float(res[b][k])) / p[f"{k}_err"]) ** 2 / len(points)
             shift[k] = max(shift[k], abs(float(res[True][k] - res[False][k])) / p[f"{k}_err"])
-            cells.append(f"{dsmc.measured(p, k):.5f} ± {p[f'{k}_err']:.5f}, {float(res[False][k]):.5f}, {float(res[True][k]):.5f}")
+            cells.append(f"{measured(p, k):.5f} ± {p[f'{k}_err']:.5f}, {float(res[False][k]):.5f}, {float(res[True][k]):.5f}")
         print(f"| {p['mu']:g} | {p['alpha']:g} | {p['alpha0']:g} | {p['phi']:g} | {p['tex']:g} | " + " | ".join(cells) + " |")
     for b, name in ((False, "linear"), (True, "bilinear")):
         print(f"chi^2/n {name}: " + ", ".join(f"{k} {v:.3f}" for k, v in chi2[b].items()))

@@ -152,11 +152,3 @@ def test_batch_stats_tells_independent_from_correlated_blocks():
     e1, e2, e4 = cor["err_groups_1_2_4"]
     assert e1 < e2 < e4 and e4 / e1 > 1.7 and abs(cor["lag1"] - 0.8) < 0.05
 
-
-def test_measured_removes_the_kurtosis_estimators_bias():
-    """The per-sample kurtosis is biased by -(2/3)(1 + a2)/N (delta method); ``measured`` adds it
-    back with each species' own count and leaves every other key as it is."""
-    rec = {"a2": 0.012, "N": 2000, "a2_0": -0.003, "N0": 10000, "theta": 0.61}
-    assert dsmc.measured(rec, "a2") == pytest.approx(0.012 + 2 / 3 * 1.012 / 2000, rel=1e-15)
-    assert dsmc.measured(rec, "a2_0") == pytest.approx(-0.003 + 2 / 3 * 0.997 / 10000, rel=1e-15)
-    assert dsmc.measured(rec, "theta") == 0.61

@@ -24,7 +24,7 @@ Time is reported in mean free times of the grains at T_ex, tau_c = 1/nu_gg(T_ex)
 
 Measurements, per block of length L (many velocity relaxation times) after a burn-in:
 theta = T/T_ex, tau0 = T0/T, the kurtosis excess a2 = (3/5)<v^4>/<v^2>^2 - 1 of both
-species per sample (biased by -(2/3)/N: :func:`measured` removes it), the collision frequency
+species per sample (biased by -(2/3)/N: :func:`simulation.estimators.measured` removes it), the collision frequency
 per particle of each pair type next to its Enskog value n chi pi sigma-bar^2 <|g|> (<|g|> over random pairs of the same run), and the reduced tracer
 diffusion coefficient D0* = m0 nu/(2 d T) dMSD/dt (4.8 with 5.5), from the Einstein
 relation (slope (MSD(L) - MSD(L/2))/(L/2), free of the ballistic offset) and from the
@@ -380,27 +380,6 @@ def batch_stats(x: np.ndarray) -> dict:
     errs = [float(x[: len(x) // g * g].reshape(-1, g).mean(1).std(ddof=1) / math.sqrt(len(x) // g))
             for g in BATCH_GROUPS]
     return {"err_groups_1_2_4": errs, "lag1": float(np.corrcoef(x[:-1], x[1:])[0, 1])}
-
-
-#: the per-sample kurtosis estimators of :meth:`Simulation.block` and the particle count of each
-KURTOSIS_N = {"a2": "N", "a2_0": "N0"}
-
-
-def kurtosis_bias(n: int, a2: float = 0.0) -> float:
-    """Bias of the per-sample estimator (3/5) <v^4>/<v^2>^2 - 1 over n velocities, to first order
-    in 1/n: the delta method with Var m2 = (mu4 - mu2^2)/n and Cov(m4, m2) = (mu6 - mu4 mu2)/n at
-    the Maxwellian's mu2, mu4, mu6 = 3, 15, 105 (T = m = 1) gives -(2/3)(1 + a2)/n.  Checked on
-    elastic grains (tests/simulation/test_event_driven.py) and, with N = 500 and 2000 at alpha = 0.5,
-    against the ratio of mean moments, which has no such bias (docs/non_gaussian_state.md)."""
-    return -2.0 / 3.0 * (1.0 + a2) / n
-
-
-def measured(record: dict, key: str) -> float:
-    """``record[key]`` as an estimate of the N -> infinity value: the kurtosis estimators (keys of
-    :data:`KURTOSIS_N`) less their :func:`kurtosis_bias` (+3.4e-4 for the grains' a2 at N = 2000,
-    half to a third of a campaign point's error), everything else as measured."""
-    x = record[key]
-    return x - kurtosis_bias(record[KURTOSIS_N[key]], x) if key in KURTOSIS_N else x
 
 
 def compare(record: dict) -> dict:

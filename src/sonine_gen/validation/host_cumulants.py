@@ -57,12 +57,9 @@ def sonine(k: int) -> list[Fraction]:
     return cur
 
 
-def _mul(p, q):
-    out = [Fraction(0)] * (len(p) + len(q) - 1)
-    for i, a in enumerate(p):
-        for j, b in enumerate(q):
-            out[i + j] += a * b
-    return out
+def _mul(p, q) -> list[Fraction]:
+    """The product of two coefficient lists, exactly (numpy's convolution of Fraction objects)."""
+    return list(np.convolve(np.array(p, dtype=object), np.array(q, dtype=object)))
 
 
 def _mean(p) -> Fraction:
