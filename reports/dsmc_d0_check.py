@@ -3,8 +3,10 @@
 At mu = omega = 0.5, alpha = alpha0 = 0.5, phi = 0.2, T_ex* = 10 docs/dsmc/strong.json gives
 D0* = 0.18205 +- 0.00053, 2.8 sigma below the converged Sonine series on the Sonine state
 (0.18356; docs/non_gaussian_state.md).  This reruns the point with strong.json's own configuration
-and three new seeds, and once with a quarter of the time step; seeded, writes
-docs/dsmc/d0_check.json (about 10 minutes on two cores).
+and three new seeds, and once with a quarter of the time step.  The heavy tracers (mu = 8,
+omega = 2) at T_ex* = 10 and 100 (alpha = 0.5) and at alpha = 0.7 sit 1.9-2.2 sigma above the
+theory there; each gets two new seeds.  Seeded and resumable (runs already in the file are kept):
+writes docs/dsmc/d0_check.json (about 7 minutes on two cores per four runs).
 
     python -m reports.dsmc_d0_check
 """
@@ -19,24 +21,37 @@ from sonine_gen.simulation import dsmc
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "dsmc" / "d0_check.json"
-POINT = dsmc.Params(mu=0.5, omega=0.5, alpha=0.5, alpha0=0.5, phi=0.2, tex=10.0)
+LIGHT = dict(mu=0.5, omega=0.5, alpha=0.5, alpha0=0.5, phi=0.2, tex=10.0)
+HEAVY = [dict(mu=8.0, omega=2.0, alpha=a, alpha0=a, phi=0.2, tex=t) for a, t in ((0.5, 10.0), (0.5, 100.0), (0.7, 10.0))]
 CONFIG = dict(n_grains=2000, n_tracers=10000, n_blocks=20)  # strong.json's
-RUNS = [dict(CONFIG, dt=0.02, seed=s) for s in (41, 42, 43)] + [dict(CONFIG, dt=0.005, seed=44)]
+RUNS = ([(LIGHT, dict(CONFIG, dt=0.02, seed=s)) for s in (41, 42, 43)] + [(LIGHT, dict(CONFIG, dt=0.005, seed=44))]
+        + [(p, dict(CONFIG, dt=0.02, seed=51 + 2 * i + j)) for i, p in enumerate(HEAVY) for j in range(2)])
 KEYS = ("theta", "tau0", "a2_0", "D0", "D0_green_kubo")
+POINT_KEYS = tuple(LIGHT)
 
 
-def _run(cfg):
-    r = dsmc.run(POINT, dsmc.Config(**cfg), progress=False)
-    return {**cfg, "wall_s": r["wall_s"], **{k: r[k] for k in KEYS}, **{f"{k}_err": r[f"{k}_err"] for k in KEYS}}
+def _run(job):
+    point, cfg = job
+    r = dsmc.run(dsmc.Params(**point), dsmc.Config(**cfg), progress=False)
+    return {**point, **cfg, "wall_s": r["wall_s"], **{k: r[k] for k in KEYS}, **{f"{k}_err": r[f"{k}_err"] for k in KEYS}}
+
+
+def _key(point, cfg):
+    return tuple(point[k] for k in POINT_KEYS) + (cfg["dt"], cfg["seed"])
 
 
 def main() -> list[dict]:
+    done = json.loads(OUT.read_text()) if OUT.exists() else []
+    have = {_key(r, r) for r in done}
+    todo = [j for j in RUNS if _key(*j) not in have]
     with ProcessPoolExecutor(2) as ex:
-        runs = list(ex.map(_run, RUNS))
-    OUT.write_text(json.dumps(runs, indent=1) + "\n")
-    for r in runs:
-        print(f"dt = {r['dt']:<5g} seed {r['seed']}: " + ", ".join(f"{k} {r[k]:.5f} ± {r[k + '_err']:.5f}" for k in KEYS))
-    return runs
+        for r in ex.map(_run, todo):
+            done.append(r)
+            OUT.write_text(json.dumps(done, indent=1) + "\n")  # each run kept as it finishes
+    for r in done:
+        print(f"mu = {r['mu']:g}, alpha = {r['alpha']:g}, T_ex* = {r['tex']:g}, dt = {r['dt']:<5g} seed {r['seed']}: "
+              + ", ".join(f"{k} {r[k]:.5f} ± {r[k + '_err']:.5f}" for k in KEYS))
+    return done
 
 
 if __name__ == "__main__":
