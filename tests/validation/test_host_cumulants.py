@@ -16,17 +16,12 @@ import sympy as sp
 
 from derivations import nongaussian as ng
 from derivations import nongaussian_a3 as n3
+from reports.host_cumulants import bath
 from reports.nongaussian import reference
 from sonine_gen.validation import host_cumulants as hc
-from sonine_gen.validation import reference as ref
 
 POINTS = [dict(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.3, tex=10.0),
           dict(mu=0.5, omega=0.5, alpha=0.9, alpha0=0.9, phi=0.2, tex=1.0)]
-
-
-def _bath(p):
-    st = ref._State(*(mp.mpf(p[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")))
-    return float(st.lam()), float(ref.chi(mp.mpf(p["phi"])))
 
 
 def test_sonine_polynomials_are_orthogonal():
@@ -43,7 +38,7 @@ def test_sonine_polynomials_are_orthogonal():
 
 @pytest.mark.parametrize("p", POINTS)
 def test_second_order_is_step_one(p):
-    lam, chi = _bath(p)
+    lam, chi = bath(p)
     want = reference(p)["sonine"]
     got = hc.steady_state(p["alpha"], lam, chi, 2)
     assert got["theta"] == pytest.approx(float(want["theta"]), rel=1e-13)
@@ -52,7 +47,7 @@ def test_second_order_is_step_one(p):
 
 @pytest.mark.parametrize("p", POINTS)
 def test_third_order_is_step_three(p):
-    lam, chi = _bath(p)
+    lam, chi = bath(p)
     m = n3.host_residuals(sp.nsimplify(p["alpha"]))  # the engine at the exact alpha: seconds
     f = [sp.lambdify(tuple(m["unknowns"]) + tuple(m["params"]), m[k], modules="mpmath") for k in ("theta", "a2", "a3")]
     with mp.workdps(30):
@@ -74,7 +69,7 @@ def test_series_converges_at_strong_inelasticity():
     """At alpha = 0.5, phi = 0.3, T_ex* = 10 (where the DSMC disagreed with K = 2) a2 moves by
     6e-5 from K = 2 to 3 (K = 7: 0.014106) and by less than 1e-6 from K = 5 to 7, and a5, a7
     are smaller than a4."""
-    lam, chi = _bath(POINTS[0])
+    lam, chi = bath(POINTS[0])
     s = {K: hc.steady_state(0.5, lam, chi, K) for K in (2, 3, 5, 7)}
     assert abs(s[3]["a2"] - s[2]["a2"]) > 3e-5
     assert abs(s[7]["a2"] - s[5]["a2"]) < 1e-6

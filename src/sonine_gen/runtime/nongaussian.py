@@ -135,13 +135,9 @@ def d0_orders(st: dict, mu, omega, alpha0, order: int) -> tuple[list[np.ndarray]
     R = _orders.tracer_matrix(sonine_tables_d3, J, mu=mu, omega=omega, tau0=tau0, theta=st["theta"],
                               gamma0=st["gamma0"], chi0=st["chi0"])
     R[:, 0, 0] = 3.0 * tau0 * (st["nu1"] + st["gamma0"]) / mu
-    e0 = np.zeros(order)
-    e0[0] = 1.0
-    ratio = (st["gamma0"] - st["gamma"]) / tau0
-    d0, du = [], []
-    for n in range(1, order + 1):
-        src = {k: e0[:n] + a2_0 * getattr(sonine_tables_d3, k)[0, :n] for k in ("SOURCE_D0_A2_0", "SOURCE_DU_A2_0")}
-        x = {k: _orders.solve(R[:, :n, :n], v)[:, 0] for k, v in src.items()}
-        d0.append(3.0 * tau0**2 / mu * x["SOURCE_D0_A2_0"])
-        du.append(ratio * 3.0 * tau0**2 / mu * x["SOURCE_DU_A2_0"])
-    return d0, du
+    # columns: the sources of D0* and D_U*, e_0 + a2_0 (their a2_0 parts)
+    src = np.eye(order)[0][None, :, None] + a2_0[..., None] * np.stack(
+        [sonine_tables_d3.SOURCE_D0_A2_0[0, :order], sonine_tables_d3.SOURCE_DU_A2_0[0, :order]], axis=-1)
+    scale, ratio = 3.0 * tau0**2 / mu, (st["gamma0"] - st["gamma"]) / tau0
+    x = [_orders.solve(R[:, :n, :n], src[:, :n])[:, 0] for n in range(1, order + 1)]
+    return [scale * v[:, 0] for v in x], [ratio * scale * v[:, 1] for v in x]

@@ -75,13 +75,15 @@ class Params:
         return {k: float(v) for k, v in state_d3.evaluate(**asdict(self)).items()}
 
     def rates(self) -> dict:
-        """Density, contact values and friction coefficients in simulation units."""
+        """Density, contact values, friction coefficients and the mean free time tau_c in simulation units."""
         n = 6 * self.phi / math.pi
         g_st = 1 / math.sqrt(self.tex)
         st = self.state()
+        # tau_c: mean free time of a grain at T = T_ex (Maxwellian <|g|> = sqrt(16 T/(pi m)))
         return {"n": n, "chi": st["chi"], "chi0": st["chi0"], "gamma": g_st * st["R"],
                 "gamma0": g_st * self.omega / self.mu * st["R0"],
-                "sbar": (1 + self.omega) / 2, "M": 1 / (1 + self.mu)}
+                "sbar": (1 + self.omega) / 2, "M": 1 / (1 + self.mu),
+                "tau_c": 1 / (n * st["chi"] * math.pi * math.sqrt(16 / math.pi))}
 
 
 @dataclass(frozen=True)
@@ -126,8 +128,7 @@ class Simulation:
         self.p, self.c = params, config
         self.k = params.rates()
         self.rng = np.random.default_rng(config.seed)
-        # tau_c: mean free time of a grain at T = T_ex (Maxwellian <|g|> = sqrt(16 T/(pi m)))
-        self.tau_c = 1 / (self.k["n"] * self.k["chi"] * math.pi * math.sqrt(16 / math.pi))
+        self.tau_c = self.k["tau_c"]
         self.h = config.dt * self.tau_c
         self.v = self.rng.standard_normal((config.n_grains, D))  # start at T = T_ex
         self.v0 = self.rng.standard_normal((config.n_tracers, D)) / math.sqrt(params.mu)

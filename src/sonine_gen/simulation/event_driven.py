@@ -15,7 +15,7 @@ Units and parameters are those of :mod:`simulation.dsmc` (m = sigma = T_ex = 1, 
 Only the grains are simulated, and theta, a2 and the collision frequency are measured.  a2 comes
 with the estimator of :mod:`simulation.dsmc` ((3/5) <v^4>/<v^2>^2 - 1 per sample, then averaged:
 biased by -(2/3)/N, tests/simulation/test_event_driven.py) and, beside it, as the ratio of the
-block's mean moments (unbiased at this order).  Pure Python in the event loop: about 3 microseconds a
+block's mean moments (unbiased at this order).  Pure Python in the event loop: 3-4 microseconds a
 candidate.
 """
 
@@ -56,7 +56,7 @@ def run(params: Params, n_grains: int = 2000, *, t_burn: float = 100.0, t_run: f
         raise ValueError(f"n_grains must be an integer >= 2, got {n_grains!r}")
     k = params.rates()
     nchi, gam, q = k["n"] * k["chi"], k["gamma"], 0.5 * (1.0 + params.alpha)
-    tau_c = 1.0 / (nchi * math.pi * math.sqrt(16.0 / math.pi))
+    tau_c = k["tau_c"]
     rate = (n_grains - 1) / 2.0 * nchi * math.pi * G_MAX
     rng = np.random.default_rng(seed)
     v = rng.standard_normal((D, n_grains)).tolist()
@@ -123,15 +123,21 @@ def run(params: Params, n_grains: int = 2000, *, t_burn: float = 100.0, t_run: f
             stats["collisions"] += 1
             if t >= t_end:
                 break
-    m = np.array(samples)
+    out = {"tau_c": tau_c, **stats, **_summary(np.array(samples), n_blocks)}
+    # collisions per grain and unit time over the measurement, against n chi pi <|g|>
+    out["nu_gg"] = 2 * (stats["collisions"] - n_burn_coll) / (n_grains * t_run * tau_c)
+    out["nu_gg_enskog"] = float(nchi * math.pi * out.pop("mean_g"))
+    return out
+
+
+def _summary(m: np.ndarray, n_blocks: int) -> dict:
+    """Block means and standard errors of theta and both a2 estimators from the samples
+    (rows: <v^2>, <v^4>, <|g|> over pairs), and the mean <|g|>."""
     per = D / (D + 2) * m[:, 1] / m[:, 0] ** 2 - 1
     blocks = np.array_split(np.arange(len(m)), n_blocks)
-    out = {"n_samples": len(m), "tau_c": tau_c, **stats}
     ratio = [D / (D + 2) * m[s, 1].mean() / m[s, 0].mean() ** 2 - 1 for s in blocks]
+    out = {"n_samples": len(m), "mean_g": m[:, 2].mean()}
     for key, b in (("theta", [m[s, 0].mean() / D for s in blocks]), ("a2", [per[s].mean() for s in blocks]),
                    ("a2_ratio_of_means", ratio)):
         out[key], out[key + "_err"] = float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(n_blocks))
-    # collisions per grain and unit time over the measurement, against n chi pi <|g|>
-    out["nu_gg"] = 2 * (stats["collisions"] - n_burn_coll) / (n_grains * t_run * tau_c)
-    out["nu_gg_enskog"] = float(nchi * math.pi * m[:, 2].mean())
     return out
