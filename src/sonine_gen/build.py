@@ -21,7 +21,7 @@ from pathlib import Path  # noqa: E402
 import sympy  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from derivations import host_sonine, scenes, sonine_tables, tracer_orders  # noqa: E402
+from derivations import host_sonine, nongaussian_orders, scenes, sonine_tables, tracer_orders  # noqa: E402
 from sonine_gen.engine.printers import c_module, latex_sheet, numpy_module, orders_c, orders_full_c, orders_module, table_module  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -53,6 +53,7 @@ def main(argv: list[str] | None = None) -> int:
 
     pool = ProcessPoolExecutor(max_workers=1)  # the exact N-th order integrations beside the scenes (2 cores)
     orders = pool.submit(tracer_orders.tables)
+    nongaussian = pool.submit(nongaussian_orders.tables)  # after the first, in the same process
     sh = latex_sheet.Sheet()
     for name, make_scene, title in tqdm(scenes.SCENES, desc="scenes", unit="scene"):
         scene = make_scene()
@@ -68,6 +69,9 @@ def main(argv: list[str] | None = None) -> int:
     changed.append(write(out / "host_tables_d3.py",
                          table_module.table_module("host_tables_d3", host_sonine.DOC, host, PRODUCER)))
     changed.extend(_orders(out, orders, sonine, host))
+    name = "nongaussian_orders_tables_d3"
+    doc, N = nongaussian_orders.__doc__, tracer_orders.N_ORDERS
+    changed.append(write(out / f"{name}.py", orders_module.tables_module(name, doc, nongaussian.result(), N, PRODUCER)))
     pool.shutdown()
     head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
     changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in scenes.SCENES], head)))

@@ -403,7 +403,8 @@ def _collision_tests(P: ExactPair, N: int, partner: str) -> list:
     return out
 
 
-def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40, perturbed: str = "tracer"):
+def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: int = 40, perturbed: str = "tracer",
+                              host_weight=None):
     """J_kl = int L_k(x1) V1 . J0[f0M L_l V, fM] (``perturbed="tracer"``) or
     int L_k(x1) V1 . J0[f0M, fM L_l(x2) V] (``perturbed="host"``: the collision partner
     perturbed), unit densities, chi0 = sbar = 1, m = T = 1, m0 = mu, T0 = tau0,
@@ -411,11 +412,16 @@ def laguerre_collision_matrix(N: int, mu, tau0, alpha0, *, dim: int = 3, dps: in
     (:class:`ExactPair`).  The high-precision reference of the N-th Sonine approximation;
     with mu = tau0 = 1, alpha0 = alpha the sum of the two is minus the linearised Boltzmann
     operator of identical particles (:func:`host_collision_tables` keeps alpha free).
-    ``alpha0=None``: each entry a dict {power of q: coefficient}, q = (1 + alpha0)/(1 + mu)."""
+    ``alpha0=None``: each entry a dict {power of q: coefficient}, q = (1 + alpha0)/(1 + mu).
+    ``host_weight``: rationals [c0, c1, ...] of a polynomial P(x2) multiplying the host's
+    Maxwellian (fM -> fM P, as in :func:`laguerre_transfer_rows`); None is P = 1."""
     if perturbed not in ("tracer", "host"):
         raise ValueError(f"perturbed must be 'tracer' or 'host', got {perturbed!r}")
     P = ExactPair(mu, tau0, alpha0, dim=dim, dps=dps)
     tests = _collision_tests(P, N, perturbed)
+    if host_weight is not None:
+        weight = P.horner([_fmpq(c) for c in host_weight], P.aq * P.v2sq)
+        tests = [weight * t for t in tests]
     sq, scale = (P.v1sq, P.a0q) if perturbed == "tracer" else (P.v2sq, P.aq)
     rows = P.projections(N, sq, scale, tests)
     if alpha0 is None:

@@ -158,11 +158,13 @@ def _kinematics(ctx, gens):
     return v
 
 
-def moment_tables(N: int, kind: str = "tracer", progress=None) -> dict:
+def moment_tables(N: int, kind: str = "tracer", progress=None, host_weight=None) -> dict:
     """{key: entry} for k, l < N: the moments of ``kind`` (:data:`KINDS`), key (k, l) for the
     collision matrices (the J_kl of ``moments.laguerre_collision_matrix``) and k for the
     transfer rows; entry as :func:`_entry` (module docstring), None where the moment is 0.
-    ``progress``: a callable stepped once per row k."""
+    ``host_weight``: rational coefficients [c0, c1, ...] of a polynomial P(x2) in the host's
+    x2 = V2^2/2 that multiplies the host's Maxwellian (fM -> fM P; a non-Gaussian host, issue
+    17); None is P = 1.  ``progress``: a callable stepped once per row k."""
     import flint
 
     if kind not in KINDS:
@@ -179,16 +181,18 @@ def moment_tables(N: int, kind: str = "tracer", progress=None) -> dict:
         return acc
 
     half = flint.fmpq(1, 2)
+    weight = horner([_fmpq(sp.Rational(c)) for c in (host_weight or [1])], half * v["v2sq"])
     cache: dict = {}
     out = {}
     if kind.startswith("transfer"):
-        Q = horner([flint.fmpq(-3, 2), 1] if kind == "transfer_T" else [1], half * v["v2sq"])
+        Q = weight * horner([flint.fmpq(-3, 2), 1] if kind == "transfer_T" else [1], half * v["v2sq"])
         for k in range(N):
             F = Q * (horner(coeffs[k], v["a0"] * v["v1sq"]) * v["v1s"] - horner(coeffs[k], v["a0"] * v["v1psq"]) * v["v1ps"])
             out[k] = _entry(*_integrate(F, v["w"], cache))
             progress and progress()
         return out
-    pert = [horner(coeffs[l_], v["a0"] * v["v1sq"] if kind == "tracer" else half * v["v2sq"]) for l_ in range(N)]
+    pert = [weight * horner(coeffs[l_], v["a0"] * v["v1sq"] if kind == "tracer" else half * v["v2sq"])
+            for l_ in range(N)]
     for k in range(N):
         Lk, Lkp = horner(coeffs[k], v["a0"] * v["v1sq"]), horner(coeffs[k], v["a0"] * v["v1psq"])
         test = Lkp * v["v1v1p"] - Lk * v["v1sq"] if kind == "tracer" else Lkp * v["v2v1p"] - Lk * v["v2v1"]
