@@ -13,6 +13,8 @@ import pytest
 USE = {
     "evaluate order 2": "sonine_gen.evaluate(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1)",
     "evaluate order 4": "sonine_gen.evaluate(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1, order=4)",
+    "Sonine state at order 6": "sonine_gen.evaluate(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, tex=0.1, order=6,"
+                               " reference_state='sonine')",
     "dilute, disks, dry": "(sonine_gen.evaluate_dilute(mu=4, omega=2, alpha=0.8, alpha0=0.8, lam=1.0),"
                           " sonine_gen.evaluate_disks(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1, lam=1, lam0=1),"
                           " sonine_gen.evaluate_dry(mu=4, omega=2, alpha=0.8, alpha0=0.8, phi=0.1))",

@@ -168,16 +168,21 @@ def test_sources_on_the_sonine_state_against_their_definitions():
 
 
 def test_nth_order_d0_du_on_the_sonine_state_against_the_quadrature_matrix():
-    """The same systems with the runtime's quadrature matrix (higher_order.tracer_matrix, not the
-    generated tables) and the mpmath sources: D0_n and DU_n to 1e-12."""
+    """The same systems with the runtime's quadrature matrices (higher_order, not the generated
+    tables: J and the a2 part Ja2 with the grains' S2 weight) and the mpmath sources: D0_n and
+    DU_n to 1e-12; the (0, 0) element of R is then 3 tau0 (nu1* + gamma0*)/mu with nu1*(a2)."""
+    from derivations.nongaussian_orders import HOST_WEIGHT
     from sonine_gen.runtime import higher_order
 
     p = dict(mu=0.5, omega=0.5, alpha=0.5, alpha0=0.5, phi=0.2, tex=10.0)
     out = sonine_gen.evaluate(**{k: np.array([v]) for k, v in p.items()}, order=6, reference_state="sonine")
     o = {k: float(v[0]) for k, v in out.items()}
-    R = higher_order.tracer_matrix(6, mu=p["mu"], omega=p["omega"], alpha0=p["alpha0"], tau0=o["tau0"],
-                                   theta=o["theta"], gamma0=o["gamma0"], chi0=o["chi0"])
-    R[0, 0] = 3 * o["tau0"] * (o["nu1"] + o["gamma0"]) / p["mu"]
+    at = (6, p["mu"], o["tau0"], p["alpha0"])
+    J = higher_order.collision_matrix(*at) + o["a2"] * higher_order.collision_moments(
+        *at, host_weight=[float(c) for c in HOST_WEIGHT])["J"]
+    R = higher_order.tracer_R(J, mu=p["mu"], omega=p["omega"], tau0=o["tau0"], theta=o["theta"],
+                               gamma0=o["gamma0"], chi0=o["chi0"])
+    assert R[0, 0] == pytest.approx(3 * o["tau0"] * (o["nu1"] + o["gamma0"]) / p["mu"], rel=1e-12)
     b, u = _mp_sources(6)
     for n in range(1, 7):
         e0 = np.eye(n)[0]

@@ -76,14 +76,17 @@ def collision_matrix(N: int, mu: float, tau0: float, alpha0: float, **rule) -> n
 
 def collision_moments(N: int, mu: float, tau0: float, alpha0: float, *, host_order: int = 0,
                       n_herm: int | None = None, n_rad: int = 96, n_cos: int | None = None,
-                      r_max: float = 10.0) -> dict:
+                      r_max: float = 10.0, host_weight=None) -> dict:
     """The tracer's collision moments at one point, unit densities, chi0 = sbar = 1 (k < N):
     ``J`` as :func:`collision_matrix`; with ``host_order`` = Nh > 0 also ``Jh[k, l]`` =
     int L_k(x1) V1 . J0[f0M, fM L_l(x2) V] (the host perturbed, l < Nh; x2 = m V2^2/2T) and
     the collisional-transfer rows ``KT[k]``, ``K1[k]`` = int L_k(x1) V1 . K0[fM Q] (3.16)
-    with Q = x2 - 3/2 and Q = 1 (multiply by n chi0 sbar^3 per unit n0) -- one quadrature."""
+    with Q = x2 - 3/2 and Q = 1 (multiply by n chi0 sbar^3 per unit n0) -- one quadrature.
+    ``host_weight``: coefficients [c0, c1, ...] of a polynomial P(x2) multiplying the host's
+    Maxwellian in every moment (fM -> fM P; P = S2 gives the a2 parts of issue 17)."""
     n = max(N, host_order)
-    n_herm = n_herm or max(8, 2 * n + 4)
+    weight = np.asarray(host_weight if host_weight is not None else [1.0], dtype=float)
+    n_herm = n_herm or max(8, 2 * n + 4 + 2 * (weight.size - 1))  # P has degree 2 (size - 1) in V2
     n_cos = n_cos or max(8, 2 * n + 4)
     m0, T0 = mu, tau0
     a0, a = m0 / (2 * T0), 0.5
@@ -115,6 +118,9 @@ def collision_moments(N: int, mu: float, tau0: float, alpha0: float, *, host_ord
         Lk1 = _laguerre(coef[:N, :n], a0 * v1sq)  # (N, nG, ngs)
         Lk1p = _laguerre(coef[:N, :n], a0 * v1psq)
         W = wc_[:, None] * w_gs[None, :]
+        if weight.size > 1:
+            V2 = Gc[:, None, :] - (a0 / A) * gvec
+            W = W * np.polynomial.polynomial.polyval(a * np.einsum("ijk,ijk->ij", V2, V2), weight)
         # J_kl = sum w L_l(x1) [L_k(x1') V1.V1' - L_k(x1) V1^2]
         dot = np.einsum("ijk,ijk->ij", V1, V1p)
         out["J"] += np.einsum("lij,kij->kl", Lk1 * W, Lk1p * dot) - np.einsum("lij,kij->kl", Lk1 * W, Lk1 * v1sq)
@@ -141,10 +147,10 @@ def tracer_matrix(N: int, *, mu, omega, alpha0, tau0, theta, gamma0, chi0, **rul
     """R of the module docstring at a steady state (tau0, theta, gamma0* = gamma0/nu, chi0
     given); ``rule``: node counts of :func:`collision_moments`."""
     J = collision_matrix(N, mu, tau0, alpha0, **rule)
-    return _tracer_R(J, mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
+    return tracer_R(J, mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
 
 
-def _tracer_R(J, *, mu, omega, tau0, theta, gamma0, chi0):
+def tracer_R(J, *, mu, omega, tau0, theta, gamma0, chi0):
     """R of the module docstring from the collision matrix J."""
     N = J.shape[0]
     tex = 1.0 / theta  # T_ex/T
@@ -202,7 +208,7 @@ def transport_orders(N: int, host_vectors, *, mu, omega, alpha0, tau0, theta, ga
     D of 3.7 (at first order the shift -zeta*/2 on every row)."""
     n_host = max((len(a) + 1 for a, _ in host_vectors.values()), default=2)
     mom = collision_moments(N, mu, tau0, alpha0, host_order=n_host, **(rule or lean_rule(max(N, n_host))))
-    R = _tracer_R(mom["J"], mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
+    R = tracer_R(mom["J"], mu=mu, omega=omega, tau0=tau0, theta=theta, gamma0=gamma0, chi0=chi0)
     if dry:
         R = R - 0.5 * zeta * fokker_planck_matrices(N, float(mu / (2 * tau0)), float(mu))[0]
     G0 = tau0 / mu * tables.GRAM[0, :N]

@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from sonine_gen.generated import _orders, nongaussian_d3, sonine_tables_d3, state_d3
+from sonine_gen.generated import nongaussian_orders_tables_d3 as _a2_tables
 from sonine_gen.generated import tracer_orders_tables_d3 as _tables
 
 #: what :func:`state` returns (meanings: the ``OUTPUTS`` of tracer_d3 and :data:`CUMULANTS`)
@@ -124,17 +125,17 @@ def state(mu, omega, alpha, alpha0, phi, tex) -> dict[str, np.ndarray]:
 def d0_orders(st: dict, mu, omega, alpha0, order: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """(D0*[n], D_U*[n]), n = 1..order, on the Sonine state ``st`` (:func:`state`; 1-d inputs
     of its size).  The operator is the generated N-th order collision matrix
-    (``generated/_orders.py``) at the corrected theta, tau0, gamma0*, with its (0, 0) element,
-    3 tau0 (nu1* + gamma0*)/mu, taking nu1* with the grains' a2; the a2 corrections of its other
-    elements (not derived) are left out.  The sources of 3.7 and 3.9 carry the tracer's own
+    (``generated/_orders.py``) at the corrected theta, tau0, gamma0*, with the grains' a2 in
+    every element: J + a2 Ja2 (``nongaussian_orders_tables_d3``, exact to first order; its
+    (0, 0) element is the a2 part of nu1*).  The sources of 3.7 and 3.9 carry the tracer's own
     a2_0 (``sonine_tables_d3.SOURCE_D0_A2_0``, ``SOURCE_DU_A2_0``, exact), so at n >= 2 D_U* is
     no longer (gamma0* - gamma*)/tau0 D0*.  Exact to first order in the cumulants at n = 1 (4.12)."""
-    _orders.check_order(order, _tables.N_ORDERS)
+    _orders.check_order(order, min(_tables.N_ORDERS, _a2_tables.N_ORDERS))
     tau0, a2_0 = st["tau0"], st["a2_0"][:, None]
     J = _orders.moments(_tables, ("J",), order, mu, tau0, alpha0)["J"]
+    J = J + st["a2"][:, None, None] * _orders.moments(_a2_tables, ("Ja2",), order, mu, tau0, alpha0)["Ja2"]
     R = _orders.tracer_matrix(sonine_tables_d3, J, mu=mu, omega=omega, tau0=tau0, theta=st["theta"],
                               gamma0=st["gamma0"], chi0=st["chi0"])
-    R[:, 0, 0] = 3.0 * tau0 * (st["nu1"] + st["gamma0"]) / mu
     # columns: the sources of D0* and D_U*, e_0 + a2_0 (their a2_0 parts)
     src = np.eye(order)[0][None, :, None] + a2_0[..., None] * np.stack(
         [sonine_tables_d3.SOURCE_D0_A2_0[0, :order], sonine_tables_d3.SOURCE_DU_A2_0[0, :order]], axis=-1)
