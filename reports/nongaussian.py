@@ -251,9 +251,9 @@ def main() -> None:
         "",
         "G[n]: the n-th Sonine D0* on the Gaussian state (the paper's; G[8] from the generated scene). S[1]: D0*[1]",
         "= τ0/(ν1* + γ0*) on the Sonine state, with ν1* corrected for the grains' a2 (`nongaussian.nu1_rate`). S[8]:",
-        "`evaluate(order=8, reference_state=\"sonine\")`, the 8th order on the Sonine state with ν1* corrected (the a2",
-        "terms of the other matrix elements are not derived). Last two columns: the truncation's effect G[8]/G[1] − 1",
-        "and the state's S[1]/G[1] − 1.",
+        "`evaluate(order=8, reference_state=\"sonine\")`, the 8th order on the Sonine state: the grains' a2 in every",
+        "matrix element (J + a2 Ja2, `generated/nongaussian_orders_tables_d3.py`), the tracer's a2,0 in the sources.",
+        "Last two columns: the truncation's effect G[8]/G[1] − 1 and the state's S[1]/G[1] − 1.",
         "",
         "| μ | ω | α | α0 | D0* DSMC | G[1] | S[1] | G[8] | S[8] | z G[1] | z S[1] | z G[8] | z S[8] | truncation | "
         "state |",
