@@ -36,7 +36,9 @@ def equivalent():
 def test_elastic_control(elastic):
     r = elastic
     assert _within(r["theta"], r["theta_err"], 1.0) and _within(r["tau0"], r["tau0_err"], 1.0)
-    assert r["theta_err"] < 2e-3 and r["tau0_err"] < 3e-3  # the test has teeth
+    # the test has teeth: 3 sigma is below 1 % (the error is 1.8e-3 to 2.9e-3 over six seeds each
+    # with the drift removed and kept)
+    assert r["theta_err"] < 3e-3 and r["tau0_err"] < 3e-3
     # Gaussian velocities: kurtosis excess 0 within errors
     assert _within(r["a2"], r["a2_err"], 0.0) and _within(r["a2_0"], r["a2_0_err"], 0.0)
     assert r["a2_err"] < 3e-3
@@ -66,7 +68,7 @@ def test_inelastic_point_against_the_steady_state_theory():
     p = dsmc.Params(8.0, 2.0, 0.9, 0.7, 0.2, 1.0)
     r = dsmc.run(p, dsmc.Config(**SMALL, n_blocks=10, seed=5), progress=False)
     th = sonine_gen.evaluate(**vars(p))
-    assert r["theta_err"] < 1.5e-3 and r["tau0_err"] < 2.5e-3
+    assert r["theta_err"] < 2e-3 and r["tau0_err"] < 2.5e-3
     assert abs(r["theta"] / th["theta"] - 1) < 5e-3 and abs(r["tau0"] / th["tau0"] - 1) < 5e-3
 
 
@@ -152,3 +154,26 @@ def test_batch_stats_tells_independent_from_correlated_blocks():
     e1, e2, e4 = cor["err_groups_1_2_4"]
     assert e1 < e2 < e4 and e4 / e1 > 1.7 and abs(cor["lag1"] - 0.8) < 0.05
 
+
+
+def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
+    """40 grains, heavy tracers in a weak bath (mu = 8, alpha = 0.5, T_ex* = 10), one seed with
+    and without the drift removed.  Kept, the grains' mean velocity is a mode at T_ex that the
+    tracers follow (dsmc module docstring): their T0 and D0* rise by several errors.  Removed,
+    theta, tau0 and D0* are the Sonine state's (reference_state="sonine", 8th order) within 3 sigma
+    and the total momentum is zero.  theta with the drift kept: + (1 - theta)/N."""
+    p = dsmc.Params(8.0, 2.0, 0.5, 0.5, 0.2, 10.0)
+    th = {k: float(v[0]) for k, v in sonine_gen.evaluate(**{k: np.array([v]) for k, v in vars(p).items()},
+                                                         order=8, reference_state="sonine").items()}
+    run = {rd: dsmc.run(p, dsmc.Config(n_grains=40, n_tracers=1000, n_blocks=10, seed=21, remove_drift=rd),
+                        progress=False) for rd in (True, False)}
+    clean, drift = run[True], run[False]
+    assert clean["remove_drift"] and not drift["remove_drift"]
+    for key, want in (("theta", th["theta"]), ("tau0", th["tau0"]), ("D0", th["D0_8"])):
+        assert _within(clean[key], clean[key + "_err"], want), key
+    assert _within(drift["theta"], drift["theta_err"], th["theta"] + (1 - th["theta"]) / 40)
+    for key in ("tau0", "D0"):
+        assert drift[key] - clean[key] > 3 * math.hypot(drift[key + "_err"], clean[key + "_err"]), key
+    sim = dsmc.Simulation(p, dsmc.Config(n_grains=40, n_tracers=10))
+    sim.advance(20)
+    assert np.abs(sim.v.sum(0)).max() < 1e-12

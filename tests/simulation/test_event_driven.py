@@ -5,7 +5,10 @@ simulations has its delta-method bias -(2/3)/N, which the ratio of mean moments 
 
 import math
 
+import numpy as np
 import pytest
+
+import sonine_gen
 
 from sonine_gen.simulation import event_driven
 from sonine_gen.simulation.dsmc import Params
@@ -37,6 +40,20 @@ def test_per_sample_kurtosis_carries_its_finite_n_bias(small):
     assert abs(small["a2"] + 2 / 3 / 100) < 3 * small["a2_err"]
     assert abs(small["a2"]) > 4 * small["a2_err"]
     assert abs(small["a2_ratio_of_means"]) < 3 * small["a2_ratio_of_means_err"]
+
+
+def test_theta_of_the_internal_motion_has_no_drift_bias():
+    """50 grains at alpha = 0.5 (phi = 0.3, T_ex* = 10): theta measured about the grains' mean
+    velocity, over N - 1 degrees of freedom, is the Sonine state's within 3 sigma.  In the lab
+    frame it would read (1 - theta)/N = 0.0078 higher (the mean velocity is a mode at T_ex), more
+    than eight of the errors; what remains of the finite-N effect, -4e-4 +- 3e-4 at 50 grains (-1.3e-3 at
+    20: docs/non_gaussian_state.md), is below the error."""
+    p = Params(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.3, tex=10.0)
+    want = float(sonine_gen.evaluate(**{k: np.array([v]) for k, v in vars(p).items()},
+                                     reference_state="sonine")["theta"][0])
+    r = event_driven.run(p, 50, t_burn=50, t_run=50000, seed=5)
+    assert abs(r["theta"] - want) < 3 * r["theta_err"]
+    assert (1 - want) / 50 > 8 * r["theta_err"]
 
 
 def test_input_errors():

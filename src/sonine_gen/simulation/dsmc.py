@@ -18,6 +18,14 @@ no tracer-tracer collisions, and a grain-tracer collision updates only the trace
   for grains, gamma0 = gamma_St (sigma0 m/sigma m0) R0 for tracers (2.7-2.22).
 * Splitting: Strang, bath(dt/2) collisions(dt) bath(dt/2); positions advance with the
   trapezoidal mean of the velocities before and after the step.
+* The drift: grain-grain collisions conserve the grains' total momentum, so only the bath
+  acts on their mean velocity V, an Ornstein-Uhlenbeck mode at T_ex (<V^2> = d T_ex/(N m))
+  that the infinite system does not have.  Kept, it adds (1 - theta)/N to theta (the internal
+  modes obey the infinite system's energy balance exactly: N - 1 partners cool N - 1 degrees
+  of freedom), and the tracers follow it, which adds to their T0 and their diffusion
+  (docs/non_gaussian_state.md, "The grains' drift").  ``Config.remove_drift`` (default) sets
+  V = 0 after every step: the internal motion is unchanged (the bath is linear, collisions see
+  relative velocities), and T is measured over the N - 1 internal degrees of freedom.
 
 Units: m = sigma = T_ex = 1, so gamma_St = 1/sqrt(T_ex*) and n sigma^3 = 6 phi/pi (d = 3).
 Time is reported in mean free times of the grains at T_ex, tau_c = 1/nu_gg(T_ex).
@@ -98,6 +106,9 @@ class Config:
     n_blocks: int = 20
     sample_every: int = 5  # steps between samples of T, T0, a2, <|g|>
     seed: int = 1
+    # the grains' total momentum set to 0 after every step (module docstring: "The drift");
+    # False is the dynamics of the records written before 2026-12-25
+    remove_drift: bool = True
 
     def __post_init__(self):
         for k in ("n_grains", "n_tracers", "n_blocks", "sample_every"):
@@ -211,6 +222,8 @@ class Simulation:
             self._bath(h / 2)
             self._collide(h)
             self._bath(h / 2)
+            if self.c.remove_drift:
+                self.v -= self.v.mean(0)
             self.r += 0.5 * h * (v_old + self.v)
             self.r0 += 0.5 * h * (v0_old + self.v0)
             self.t += h
@@ -222,6 +235,12 @@ class Simulation:
         self.advance(int(math.ceil(max(self.c.burn_in * self.tau_c, 10 * relax) / self.h)))
 
     # --------------------------------------------------------------- measurement
+    def temperature(self) -> float:
+        """The grains' T per sample: of the N - 1 internal degrees of freedom (per dimension)
+        when the drift is removed, so that it estimates T without the (N - 1)/N bias."""
+        n = self.c.n_grains
+        return (self.v**2).sum() / (D * (n - 1 if self.c.remove_drift else n))
+
     def _mean_g(self, pairs=2000):
         """<|g|> over random grain pairs and random tracer-grain pairs."""
         n, n0 = self.c.n_grains, self.c.n_tracers
@@ -245,7 +264,7 @@ class Simulation:
             if (chunk + 1) * c.sample_every == half:
                 dr0_half, dr_half = self.r0 - r0_start, self.r - r_start
             v2, v02 = (self.v**2).sum(1), (self.v0**2).sum(1)
-            T, T0 = v2.mean() / D, self.p.mu * v02.mean() / D
+            T, T0 = self.temperature(), self.p.mu * v02.mean() / D
             acc["T"] += T
             acc["T0"] += T0
             acc["v4"] += (v2**2).mean() / v2.mean() ** 2
@@ -354,7 +373,7 @@ def summarize(params: Params, config: Config, blocks: list[dict], wall: float = 
     """Mean and standard error over blocks of every measured quantity, with the run's
     parameters and the code version."""
     out = {**asdict(params), "N": config.n_grains, "N0": config.n_tracers, "dt_tau_c": config.dt,
-           "seed": config.seed, "n_blocks": len(blocks), "wall_s": round(wall, 2), "code_version": code_version()}
+           "seed": config.seed, "remove_drift": config.remove_drift, "n_blocks": len(blocks), "wall_s": round(wall, 2), "code_version": code_version()}
     out.update(extra or {})
     for k in blocks[0]:
         x = np.array([b[k] for b in blocks])
@@ -446,13 +465,13 @@ def relaxation(params: Params, config: Config = Config(), *, mode: str = "theta"
         sim.burn_in()
 
         def y():
-            T = (sim.v**2).sum(1).mean() / D
+            T = sim.temperature()
             return T if mode == "theta" else sim.p.mu * (sim.v0**2).sum(1).mean() / D / T
 
         before = []
         for _ in range(400):  # the steady value, sampled before the kick
             sim.advance(1)
-            before.append((y(), (sim.v**2).sum(1).mean() / D))
+            before.append((y(), sim.temperature()))
         y_ss = float(np.mean([b[0] for b in before]))
         nu = sim.k["n"] * math.sqrt(2 * float(np.mean([b[1] for b in before])))
         if mode == "theta":

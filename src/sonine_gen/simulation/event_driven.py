@@ -12,7 +12,8 @@ g_max = 9 (T_ex/m)^(1/2) is not a strict bound: candidates above it (counted in 
 collide with probability 1; at theta <= 1 that needs |g|^2/(2T) > 40, a Maxwellian tail of 1e-16.
 
 Units and parameters are those of :mod:`simulation.dsmc` (m = sigma = T_ex = 1, ``Params.rates``).
-Only the grains are simulated, and theta, a2 and the collision frequency are measured.  a2 comes
+Only the grains are simulated, and theta, a2 and the collision frequency are measured, in the
+grains' rest frame (theta over the N - 1 internal degrees of freedom: no 1/N bias).  a2 comes
 with the estimator of :mod:`simulation.dsmc` ((3/5) <v^4>/<v^2>^2 - 1 per sample, then averaged:
 biased by -(2/3)/N, tests/simulation/test_event_driven.py) and, beside it, as the ratio of the
 block's mean moments (unbiased at this order).  Pure Python in the event loop: 3-4 microseconds a
@@ -93,7 +94,10 @@ def run(params: Params, n_grains: int = 2000, *, t_burn: float = 100.0, t_run: f
                 if not samples:
                     n_burn_coll = stats["collisions"]
                 a = bring_all(next_sample)
-                v2 = a[0] ** 2 + a[1] ** 2 + a[2] ** 2
+                # measured in the grains' rest frame: their mean velocity is a mode at T_ex that
+                # collisions do not touch (simulation.dsmc, "The drift"); it is left in the dynamics
+                u = [c - c.mean() for c in a]
+                v2 = u[0] ** 2 + u[1] ** 2 + u[2] ** 2
                 pi, pj = rng.integers(0, n_grains, (2, 2000))
                 g_pairs = np.sqrt(sum((c[pi] - c[pj]) ** 2 for c in a))[pi != pj].mean()
                 samples.append((v2.mean(), (v2 * v2).mean(), g_pairs))
@@ -123,21 +127,23 @@ def run(params: Params, n_grains: int = 2000, *, t_burn: float = 100.0, t_run: f
             stats["collisions"] += 1
             if t >= t_end:
                 break
-    out = {"tau_c": tau_c, **stats, **_summary(np.array(samples), n_blocks)}
+    out = {"tau_c": tau_c, **stats, **_summary(np.array(samples), n_blocks, n_grains)}
     # collisions per grain and unit time over the measurement, against n chi pi <|g|>
     out["nu_gg"] = 2 * (stats["collisions"] - n_burn_coll) / (n_grains * t_run * tau_c)
     out["nu_gg_enskog"] = float(nchi * math.pi * out.pop("mean_g"))
     return out
 
 
-def _summary(m: np.ndarray, n_blocks: int) -> dict:
+def _summary(m: np.ndarray, n_blocks: int, n_grains: int) -> dict:
     """Block means and standard errors of theta and both a2 estimators from the samples
-    (rows: <v^2>, <v^4>, <|g|> over pairs), and the mean <|g|>."""
+    (rows: <u^2>, <u^4> of the velocities u about their mean, <|g|> over pairs), and the mean
+    <|g|>; theta = N <u^2>/((N - 1) d), the temperature of the N - 1 internal degrees of freedom."""
     per = D / (D + 2) * m[:, 1] / m[:, 0] ** 2 - 1
     blocks = np.array_split(np.arange(len(m)), n_blocks)
     ratio = [D / (D + 2) * m[s, 1].mean() / m[s, 0].mean() ** 2 - 1 for s in blocks]
     out = {"n_samples": len(m), "mean_g": m[:, 2].mean()}
-    for key, b in (("theta", [m[s, 0].mean() / D for s in blocks]), ("a2", [per[s].mean() for s in blocks]),
+    internal = n_grains / (n_grains - 1)
+    for key, b in (("theta", [internal * m[s, 0].mean() / D for s in blocks]), ("a2", [per[s].mean() for s in blocks]),
                    ("a2_ratio_of_means", ratio)):
         out[key], out[key + "_err"] = float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(n_blocks))
     return out
