@@ -161,7 +161,8 @@ def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
     and without the drift removed.  Kept, the grains' mean velocity is a mode at T_ex that the
     tracers follow (dsmc module docstring): their T0 and D0* rise by several errors.  Removed,
     theta, tau0 and D0* are the Sonine state's (reference_state="sonine", 8th order) within 3 sigma
-    and the total momentum is zero.  theta with the drift kept: + (1 - theta)/N."""
+    and the total momentum is zero (40 grains leave O(1/N) = 2.5 % effects beside the drift, within
+    the 3 sigma here).  theta with the drift kept: + (1 - theta)/N."""
     p = dsmc.Params(8.0, 2.0, 0.5, 0.5, 0.2, 10.0)
     th = {k: float(v[0]) for k, v in sonine_gen.evaluate(**{k: np.array([v]) for k, v in vars(p).items()},
                                                          order=8, reference_state="sonine").items()}

@@ -25,7 +25,8 @@ no tracer-tracer collisions, and a grain-tracer collision updates only the trace
   of freedom), and the tracers follow it, which adds to their T0 and their diffusion
   (docs/non_gaussian_state.md, "The grains' drift").  ``Config.remove_drift`` (default) sets
   V = 0 after every step: the internal motion is unchanged (the bath is linear, collisions see
-  relative velocities), and T is measured over the N - 1 internal degrees of freedom.
+  relative velocities).  theta is then measured over the N - 1 internal degrees of freedom, and
+  tau0 and D0* against one grain's <v^2>/d, which is (N - 1)/N of it: the host a tracer meets.
 
 Units: m = sigma = T_ex = 1, so gamma_St = 1/sqrt(T_ex*) and n sigma^3 = 6 phi/pi (d = 3).
 Time is reported in mean free times of the grains at T_ex, tau_c = 1/nu_gg(T_ex).
@@ -236,8 +237,9 @@ class Simulation:
 
     # --------------------------------------------------------------- measurement
     def temperature(self) -> float:
-        """The grains' T per sample: of the N - 1 internal degrees of freedom (per dimension)
-        when the drift is removed, so that it estimates T without the (N - 1)/N bias."""
+        """The grains' T per sample, theta's estimator: with the drift removed, of the N - 1
+        internal degrees of freedom, whose energy balance is the infinite system's (pairs of grains
+        see it: <g^2> = 2 d T/m); one grain's velocity, the host a tracer meets, has (N - 1)/N of it."""
         n = self.c.n_grains
         return (self.v**2).sum() / (D * (n - 1 if self.c.remove_drift else n))
 
@@ -257,14 +259,17 @@ class Simulation:
         r0_start, v0_start = self.r0.copy(), self.v0.copy()
         r_start = self.r.copy()
         n_start = list(self.n_coll)
-        acc = {k: 0.0 for k in ("T", "T0", "v4", "v04", "g", "g0", "nu")}
+        acc = {k: 0.0 for k in ("T_int", "T", "T0", "v4", "v04", "g", "g0", "nu")}
         samples = 0
         for chunk in range(length_steps // c.sample_every):  # half is a multiple of sample_every
             self.advance(c.sample_every)
             if (chunk + 1) * c.sample_every == half:
                 dr0_half, dr_half = self.r0 - r0_start, self.r - r_start
             v2, v02 = (self.v**2).sum(1), (self.v0**2).sum(1)
-            T, T0 = self.temperature(), self.p.mu * v02.mean() / D
+            # the grains' T two ways (they differ when the drift is removed, by (N - 1)/N): of
+            # their internal motion (theta) and of one grain's velocity, the host a tracer meets
+            T, T0 = v2.mean() / D, self.p.mu * v02.mean() / D
+            acc["T_int"] += self.temperature()
             acc["T"] += T
             acc["T0"] += T0
             acc["v4"] += (v2**2).mean() / v2.mean() ** 2
@@ -285,7 +290,7 @@ class Simulation:
         nu = avg["nu"]
         k = self.k
         return {
-            "theta": T, "tau0": avg["T0"] / T,
+            "theta": avg["T_int"], "tau0": avg["T0"] / T,
             "a2": D / (D + 2) * avg["v4"] - 1, "a2_0": D / (D + 2) * avg["v04"] - 1,
             "D0_einstein": self.p.mu * nu * slope0 / (2 * D * T),
             "D0_green_kubo": self.p.mu * nu * gk0 / (D * T),
