@@ -54,6 +54,10 @@ def test_theta_of_the_internal_motion_has_no_drift_bias():
     r = event_driven.run(p, 50, t_burn=50, t_run=50000, seed=5)
     assert abs(r["theta"] - want) < 3 * r["theta_err"]
     assert (1 - want) / 50 > 8 * r["theta_err"]
+    # in the lab frame the mean velocity, an Ornstein-Uhlenbeck mode at T_ex, adds its share 1/N:
+    # per sample theta_lab = (N - 1)/N theta + theta_cm/N, so this checks <theta_cm> = 1; its time
+    # average over gamma t ~ 7000 relaxation times of the mode scatters by sqrt(2/3 / (gamma t)) ~ 0.01
+    assert abs(50 * (r["theta_lab"] - 49 / 50 * r["theta"]) - 1) < 0.05
 
 
 def test_input_errors():

@@ -100,7 +100,7 @@ def run(params: Params, n_grains: int = 2000, *, t_burn: float = 100.0, t_run: f
                 v2 = u[0] ** 2 + u[1] ** 2 + u[2] ** 2
                 pi, pj = rng.integers(0, n_grains, (2, 2000))
                 g_pairs = np.sqrt(sum((c[pi] - c[pj]) ** 2 for c in a))[pi != pj].mean()
-                samples.append((v2.mean(), (v2 * v2).mean(), g_pairs))
+                samples.append((v2.mean(), (v2 * v2).mean(), g_pairs, sum((c * c).mean() for c in a)))
                 next_sample += sample_every * tau_c
             i = ii[n]
             j = (i + jj[n]) % n_grains
@@ -136,14 +136,16 @@ def run(params: Params, n_grains: int = 2000, *, t_burn: float = 100.0, t_run: f
 
 def _summary(m: np.ndarray, n_blocks: int, n_grains: int) -> dict:
     """Block means and standard errors of theta and both a2 estimators from the samples
-    (rows: <u^2>, <u^4> of the velocities u about their mean, <|g|> over pairs), and the mean
-    <|g|>; theta = N <u^2>/((N - 1) d), the temperature of the N - 1 internal degrees of freedom."""
+    (rows: <u^2>, <u^4> of the velocities u about their mean, <|g|> over pairs, <v^2> in the lab
+    frame), and the mean <|g|>; theta = N <u^2>/((N - 1) d), the temperature of the N - 1 internal
+    degrees of freedom, and theta_lab = <v^2>/d, with the mean velocity's share."""
     per = D / (D + 2) * m[:, 1] / m[:, 0] ** 2 - 1
     blocks = np.array_split(np.arange(len(m)), n_blocks)
     ratio = [D / (D + 2) * m[s, 1].mean() / m[s, 0].mean() ** 2 - 1 for s in blocks]
     out = {"n_samples": len(m), "mean_g": m[:, 2].mean()}
     internal = n_grains / (n_grains - 1)
-    for key, b in (("theta", [internal * m[s, 0].mean() / D for s in blocks]), ("a2", [per[s].mean() for s in blocks]),
+    for key, b in (("theta", [internal * m[s, 0].mean() / D for s in blocks]),
+                   ("theta_lab", [m[s, 3].mean() / D for s in blocks]), ("a2", [per[s].mean() for s in blocks]),
                    ("a2_ratio_of_means", ratio)):
         out[key], out[key + "_err"] = float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(n_blocks))
     return out
