@@ -20,11 +20,13 @@ from pathlib import Path
 
 from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import nongaussian_mp
+from sonine_gen.validation.dsmc_stats import chi2n_null, p_above, same_state
 from sonine_gen.validation.nongaussian_mp import KEYS
 
 ROOT = Path(__file__).resolve().parents[1]
 CAMPAIGN = ROOT / "docs" / "dsmc" / "campaign.json"
 STRONG = ROOT / "docs" / "dsmc" / "strong.json"  # alpha = 0.5 (reports.dsmc_strong)
+D0_CHECK = ROOT / "docs" / "dsmc" / "d0_check.json"  # reruns of strong.json's points (reports.dsmc_d0_check)
 OUT = ROOT / "docs" / "nongaussian.md"
 
 
@@ -211,9 +213,54 @@ def figure(points: list[dict]) -> None:
     plt.close(fig)
 
 
+def null_line(observed: dict, n_points: int, n_blocks: int) -> str:
+    """What chi^2/n an exact theory would give with errors from ``n_blocks`` independent blocks
+    (``dsmc_stats.chi2n_null``), and P(chi^2/n >= observed) for each entry of ``observed``."""
+    null = chi2n_null(n_points, n_blocks)
+    ps = ", ".join(f"{k} {p_above(null, v):.2f}" for k, v in observed.items())
+    return (f"An exact theory with errors from {n_blocks} independent blocks (z Student t, {n_blocks - 1} degrees of "
+            f"freedom) gives χ²/n over {n_points} points a mean of {null['mean']:.3f} and a 95 % range "
+            f"{null['lo']:.2f}–{null['hi']:.2f}; P(χ²/n > 1.3) = {p_above(null, 1.3):.2f}. P(χ²/n ≥ observed): {ps}.")
+
+
+#: what fixes a run's physical state: all of the point for the tracer's quantities, and for the
+#: grains' (theta, a2) only alpha, phi and T_ex*, which the tracers do not change
+STATE = {"point": ("mu", "omega", "alpha", "alpha0", "phi", "tex"), "grains": ("alpha", "phi", "tex")}
+SAME_STATE = {"theta": "grains", "a2": "grains", "tau0": "point", "a2_0": "point", "D0": "point"}
+
+
+def same_state_rows(sets: dict) -> list[str]:
+    """A test of the block errors that needs no theory: per set of records (never mixing the
+    drift kept and removed) and quantity, chi^2/dof of the runs of one state about their mean
+    (``dsmc_stats.same_state``), with P(>= it) for independent blocks (``chi2n_null`` with dof
+    points: approximate, as the means are weighted by estimated errors)."""
+    rows = ["| records | quantity | runs | states | dof | χ²/dof | P(≥) |", "|---|---|---|---|---|---|---|"]
+    for name, recs in sets.items():
+        for k, state in SAME_STATE.items():
+            rs = [r for r in recs if f"{k}_err" in r]
+            chi2, dof = same_state([measured(r, k) for r in rs], [r[f"{k}_err"] for r in rs],
+                                   [tuple(r[c] for c in STATE[state]) for r in rs])
+            if dof:
+                p = p_above(chi2n_null(dof, rs[0]["n_blocks"]), chi2 / dof)
+                rows.append(f"| {name} | {k} | {len(rs)} | {len(rs) - dof} | {dof} | {chi2 / dof:.2f} | {p:.2f} |")
+    return rows
+
+
 def _chi2_lines(chi2) -> list[str]:
     return ["| χ²/n | " + " | ".join(KEYS) + " |", "|---|" + "---|" * len(KEYS),
             *[f"| {s} | " + " | ".join(f"{chi2[(s, k)]:.2f}" for k in KEYS) + " |" for s in ("gaussian", "sonine")]]
+
+
+def same_state_sets(points: list[dict], strong: list[dict]) -> dict:
+    """The records for ``same_state_rows``: drift removed and drift kept (``*_drift.json``) apart."""
+    dsmc = ROOT / "docs" / "dsmc"
+    def load(name):  # d0_check's records name the sizes as its Config does
+        recs = json.loads((dsmc / name).read_text()) if (dsmc / name).exists() else []
+        return [{"N": r.get("n_grains"), "N0": r.get("n_tracers"), **r} for r in recs]
+
+    return {"campaign": points, "strong + d0_check": strong + load(D0_CHECK.name),
+            "campaign_drift": load("campaign_drift.json"),
+            "strong_drift + d0_check_drift": load("strong_drift.json") + load("d0_check_drift.json")}
 
 
 def main() -> None:
@@ -239,6 +286,8 @@ def main() -> None:
         "",
         *_chi2_lines(chi2),
         "",
+        null_line({k: chi2[("sonine", k)] for k in KEYS}, len(points), points[0]["n_blocks"]),
+        "",
         "## Strong inelasticity: α = 0.5 and 0.7 (`docs/dsmc/strong.json`, `python -m reports.dsmc_strong`)",
         "",
         "| " + " | ".join(head) + " |",
@@ -246,6 +295,8 @@ def main() -> None:
         *rows_s,
         "",
         *(_chi2_lines(chi2_s) if strong else ["(not run)"]),
+        "",
+        null_line({k: chi2_s[("sonine", k)] for k in KEYS}, len(strong), strong[0]["n_blocks"]) if strong else "",
         "",
         "## D0*: truncation against reference state",
         "",
@@ -264,6 +315,8 @@ def main() -> None:
         "|---|" + "---|" * len(d0_chi2),
         "| D0* | " + " | ".join(f"{v:.2f}" for v in d0_chi2.values()) + " |",
         "",
+        null_line(d0_chi2, len(d0), points[0]["n_blocks"]),
+        "",
         "At α = 0.5:",
         "",
         "| μ | ω | α | α0 | D0* DSMC | G[1] | S[1] | G[8] | S[8] | z G[1] | z S[1] | z G[8] | z S[8] | truncation | "
@@ -272,7 +325,8 @@ def main() -> None:
         *d0s,
         "",
         *(["| χ²/n | " + " | ".join(d0s_chi2) + " |", "|---|" + "---|" * len(d0s_chi2),
-           "| D0* | " + " | ".join(f"{v:.2f}" for v in d0s_chi2.values()) + " |"] if strong else ["(not run)"]),
+           "| D0* | " + " | ".join(f"{v:.2f}" for v in d0s_chi2.values()) + " |", "",
+           null_line(d0s_chi2, len(d0s), strong[0]["n_blocks"])] if strong else ["(not run)"]),
         "",
         "![a2, a2,0 and the residuals](figures/nongaussian.png)",
         "",
@@ -283,6 +337,14 @@ def main() -> None:
         "## Are the block errors the errors? (the α = 0.9 campaign, rerun with the batch statistics)",
         "",
         *block_rows(points),
+        "",
+        "## Are the block errors the errors? Runs of one state",
+        "",
+        "Runs of one physical state (the grains' θ and a2 depend on α, φ, T_ex* only; the tracer's quantities on",
+        "the whole point) should scatter about their mean as their errors say. `d0_check` reruns strong.json's",
+        "points with new seeds (one with dt/4, two with blocks three times as long).",
+        "",
+        *same_state_rows(same_state_sets(points, strong)),
         "",
         "## Cost: wall time per point and the efficiency σ√t",
         "",

@@ -25,6 +25,39 @@ def chi2_sf(x: float, k: int) -> float:
     return float(mp.gammainc(k / 2, x / 2, mp.inf, regularized=True))
 
 
+def chi2n_null(n_points: int, n_blocks: int, *, samples: int = 100_000, seed: int = 0) -> dict:
+    """chi^2/n of ``n_points`` z = (DSMC - exact)/err when the theory is exact and err is the
+    standard error over ``n_blocks`` independent Gaussian blocks.  Each z is then Student t with
+    n_blocks - 1 degrees of freedom, so E[z^2] = (n_blocks - 1)/(n_blocks - 3), 1.118 for 20
+    blocks, not 1.  Returns that mean, the central 95 % range and the sorted chi^2/n values of a
+    seeded Monte Carlo (for ``p_above``)."""
+    if n_blocks < 4:
+        raise ValueError(f"n_blocks = {n_blocks}: must be at least 4 (E[t^2] is finite for more than 2 dof)")
+    nu = n_blocks - 1
+    x = np.sort((np.random.default_rng(seed).standard_t(nu, size=(samples, n_points)) ** 2).mean(1))
+    return dict(mean=nu / (nu - 2), lo=float(x[int(0.025 * samples)]), hi=float(x[int(0.975 * samples)]), samples=x)
+
+
+def p_above(null: dict, value: float) -> float:
+    """P(chi^2/n >= ``value``) under ``null`` (from ``chi2n_null``)."""
+    x = null["samples"]
+    return float(1 - np.searchsorted(x, value) / len(x))
+
+
+def same_state(values, errs, groups) -> tuple[float, int]:
+    """chi^2 of ``values`` +- ``errs`` about their inverse-variance means within each group
+    (runs of one physical state), and its degrees of freedom (runs minus groups): a test of the
+    errors that needs no theory."""
+    v, e, g = np.asarray(values, float), np.asarray(errs, float), list(groups)
+    chi2, dof = 0.0, 0
+    for key in dict.fromkeys(g):
+        sel = np.array([x == key for x in g])
+        w = 1 / e[sel] ** 2
+        chi2 += float(np.sum(w * (v[sel] - np.sum(w * v[sel]) / np.sum(w)) ** 2))
+        dof += int(sel.sum()) - 1
+    return chi2, dof
+
+
 def z_stats(theory, d0, err) -> dict:
     """z of ``theory`` against DSMC values ``d0`` +- ``err`` (arrays over the campaign), chi^2,
     its p-value and the counts of |z| above 2 and 3."""
