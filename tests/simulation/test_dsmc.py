@@ -160,21 +160,42 @@ def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
     """40 grains, heavy tracers in a weak bath (mu = 8, alpha = 0.5, T_ex* = 10), one seed with
     and without the drift removed.  Kept, the grains' mean velocity is a mode at T_ex that the
     tracers follow (dsmc module docstring): their T0 and D0* rise by several errors.  Removed,
-    theta, tau0 and D0* are the Sonine state's (reference_state="sonine", 8th order) within 3 sigma
-    and the total momentum is zero (40 grains leave O(1/N) = 2.5 % effects beside the drift, within
-    the 3 sigma here).  theta with the drift kept: + (1 - theta)/N."""
+    theta, tau0 and D0* are the Sonine state's within 3 sigma (reference_state="sonine", 8th order;
+    tau0 and D0* of the tracer among 40 grains, next test) and the total momentum is zero.  theta
+    with the drift kept: + (1 - theta)/N."""
+    from reports.nongaussian import reference
+
     p = dsmc.Params(8.0, 2.0, 0.5, 0.5, 0.2, 10.0)
     th = {k: float(v[0]) for k, v in sonine_gen.evaluate(**{k: np.array([v]) for k, v in vars(p).items()},
                                                          order=8, reference_state="sonine").items()}
+    inf, few = (reference(vars(p), n)["sonine"] for n in (None, 40))
+    want = {"theta": th["theta"], "tau0": float(few["tau0"]), "D0": th["D0_8"] * float(few["D0_1"] / inf["D0_1"])}
     run = {rd: dsmc.run(p, dsmc.Config(n_grains=40, n_tracers=1000, n_blocks=10, seed=21, remove_drift=rd),
                         progress=False) for rd in (True, False)}
     clean, drift = run[True], run[False]
     assert clean["remove_drift"] and not drift["remove_drift"]
-    for key, want in (("theta", th["theta"]), ("tau0", th["tau0"]), ("D0", th["D0_8"])):
-        assert _within(clean[key], clean[key + "_err"], want), key
+    for key in ("theta", "tau0", "D0"):
+        assert _within(clean[key], clean[key + "_err"], want[key]), key
     assert _within(drift["theta"], drift["theta_err"], th["theta"] + (1 - th["theta"]) / 40)
     for key in ("tau0", "D0"):
         assert drift[key] - clean[key] > 3 * math.hypot(drift[key + "_err"], clean[key + "_err"]), key
     sim = dsmc.Simulation(p, dsmc.Config(n_grains=40, n_tracers=10))
     sim.advance(20)
     assert np.abs(sim.v.sum(0)).max() < 1e-12
+
+
+def test_a_tracer_among_few_grains_meets_one_grains_temperature():
+    """With the drift removed the grains' N - 1 internal degrees of freedom keep the infinite
+    system's theta, but a tracer meets one grain at a time, whose <v^2>/d is (N - 1)/N of it: its
+    tau0 is the tracer's steady state in a host at theta (N - 1)/N (``nongaussian_mp.solve``
+    with ``n_grains``).  At 10 grains (mu = 8, alpha = 0.5, T_ex* = 1) that is +9 % on tau0, and
+    the run tells it from the infinite system's by more than 5 sigma (8.9 here)."""
+    from reports.nongaussian import reference
+
+    point = dict(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.2, tex=1.0)
+    r = dsmc.run(dsmc.Params(**point), dsmc.Config(n_grains=10, n_tracers=500, n_blocks=20, seed=6, dt=0.05),
+                 progress=False)
+    inf, few = (float(reference(point, n)["sonine"]["tau0"]) for n in (None, 10))
+    assert _within(r["tau0"], r["tau0_err"], few)
+    assert r["tau0"] - inf > 5 * r["tau0_err"]
+    assert _within(r["theta"], r["theta_err"], float(reference(point)["sonine"]["theta"]))

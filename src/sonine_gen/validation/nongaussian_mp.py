@@ -40,19 +40,31 @@ def compile_model(model: dict) -> Model:
                  sp.lambdify(model["nu1_args"], model["nu1"], modules="mpmath"))
 
 
-def solve(point: dict, model: Model, dps: int = 30) -> dict:
+def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None) -> dict:
     """{"gaussian": {...}, "sonine": {...}} of theta, a2, tau0, a2_0 (mpf) at ``point`` (keys mu,
-    omega, alpha, alpha0, phi, tex), and in both also nu1* (with a2) and D0_1 = tau0/(nu1* + gamma0*)."""
+    omega, alpha, alpha0, phi, tex), and in both also nu1* (with a2) and D0_1 = tau0/(nu1* + gamma0*).
+
+    ``n_grains``: the tracer's quantities as a DSMC of that many grains with their drift removed
+    measures them (``simulation.dsmc``).  theta and a2 stay the infinite system's (the internal
+    degrees of freedom obey its balance), but a tracer meets one grain at a time, whose <v^2>/d is
+    (N - 1)/N of that T: tau0, a2_0 and D0_1 are the tracer's steady state in a host at
+    theta (N - 1)/N with the same bath, each against that host temperature."""
     with mp.workdps(dps):
         mu, om, al, al0, phi, tex = (mp.mpf(point[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex"))
         st = ref._State(mu, om, al, al0, phi, tex)
         th = st.theta()
+        shrink = 1 if n_grains is None else 1 - mp.mpf(1) / n_grains
         gauss = {"theta": th, "a2": mp.mpf(0), "tau0": st.tau0(th), "a2_0": mp.mpf(0)}
         c0, sbar = ref.chi0(phi, om), (1 + om) / 2
         params = (mu, al, al0, st.lam(), st.lam0(), ref.chi(phi), c0, sbar)
         x = mp.findroot(lambda *u: [f(*u, *params) for f in model.residuals], [gauss[k] for k in KEYS])
         son = dict(zip(KEYS, (x[i] for i in range(4))))
+        if n_grains is not None:
+            gauss["tau0"] = st.tau0(th * shrink)
+            t = mp.findroot(lambda t0, b0: [f(son["theta"] * shrink, son["a2"], t0, b0, *params)
+                                            for f in model.residuals[2:]], [son["tau0"], son["a2_0"]])
+            son["tau0"], son["a2_0"] = t[0], t[1]
         for s in (gauss, son):
             s["nu1"] = model.nu1(mu, s["tau0"], al0, s["a2"], c0, sbar)
-            s["D0_1"] = s["tau0"] / (s["nu1"] + st.lam0() / mp.sqrt(s["theta"]))  # 4.12
+            s["D0_1"] = s["tau0"] / (s["nu1"] + st.lam0() / mp.sqrt(s["theta"] * shrink))  # 4.12
         return {"gaussian": gauss, "sonine": son}
