@@ -199,3 +199,25 @@ def test_a_tracer_among_few_grains_meets_one_grains_temperature():
     assert _within(r["tau0"], r["tau0_err"], few)
     assert r["tau0"] - inf > 5 * r["tau0_err"]
     assert _within(r["theta"], r["theta_err"], float(reference(point)["sonine"]["theta"]))
+
+
+def test_blocks_are_twenty_steady_state_velocity_relaxation_times():
+    """The automatic block is 20 velocity relaxation times of the steady state (the Einstein
+    estimator's ballistic bias (2/x) e^(-x/2) is then 7e-6): the rate is nu tau0/D0*[1] (4.12) of
+    the tracer or of a grain (the mechanically equivalent tracer), whichever is slower; the
+    gamma0* it uses, times nu = n sqrt(2 theta), is the bath friction the simulation applies."""
+    for point in ((8.0, 2.0, 0.5, 0.5, 0.2, 100.0), (0.5, 0.5, 0.9, 0.7, 0.3, 1.0)):
+        p = dsmc.Params(*point)
+        rates = []
+        for mu, om, al0 in ((p.mu, p.omega, p.alpha0), (1.0, 1.0, p.alpha)):
+            e = {k: float(v[0]) for k, v in sonine_gen.evaluate(
+                mu=np.array([mu]), omega=np.array([om]), alpha=np.array([p.alpha]), alpha0=np.array([al0]),
+                phi=np.array([p.phi]), tex=np.array([p.tex])).items()}
+            nu = 6 * p.phi / math.pi * math.sqrt(2 * e["theta"])
+            rates.append(nu * e["tau0"] / e["D0_1"])
+            if mu == p.mu:
+                assert e["gamma0"] * nu == pytest.approx(p.rates()["gamma0"], rel=1e-9)
+        assert dsmc.relaxation_rate(p) == pytest.approx(min(rates), rel=1e-12)
+        sim = dsmc.Simulation(p, dsmc.Config(n_grains=10, n_tracers=10))
+        blocks = dsmc._block_steps(sim) * sim.h * min(rates)
+        assert abs(blocks - 20) <= 2 * sim.c.sample_every * sim.h * min(rates)

@@ -103,7 +103,7 @@ class Config:
     n_tracers: int = 2000
     dt: float = 0.02  # time step / tau_c
     burn_in: float = 20.0  # / tau_c, and at least 10 bath / collision relaxation times
-    block: float = 0.0  # block length / tau_c; 0: 20 velocity relaxation times
+    block: float = 0.0  # block length / tau_c; 0: 20 velocity relaxation times (``relaxation_rate``)
     n_blocks: int = 20
     sample_every: int = 5  # steps between samples of T, T0, a2, <|g|>
     seed: int = 1
@@ -314,17 +314,26 @@ class Simulation:
         self.rng.bit_generator.state = json.loads(bytes(st["rng"]).decode())
 
 
+def relaxation_rate(params: Params) -> float:
+    """The slower velocity relaxation rate, tracer's or grains', in the steady state (simulation
+    units): n sqrt(2 theta) (nu1* + gamma0*), the rate behind D0*[1] = tau0/(nu1* + gamma0*) (4.12),
+    for the tracer and for a grain (the mechanically equivalent tracer), on the paper's state."""
+    from sonine_gen.runtime.evaluate import evaluate
+
+    p = params
+    pts = {k: np.array([getattr(p, k), v]) for k, v in (("mu", 1.0), ("omega", 1.0), ("alpha0", p.alpha))}
+    r = evaluate(**pts, alpha=np.full(2, p.alpha), phi=np.full(2, p.phi), tex=np.full(2, p.tex))
+    n = 6 * p.phi / math.pi
+    return float(np.min(n * np.sqrt(2 * r["theta"]) * (r["nu1"] + r["gamma0"])))
+
+
 def _block_steps(sim: Simulation) -> int:
     c = sim.c
-    if c.block > 0:
-        L = c.block * sim.tau_c
-    else:  # 20 velocity relaxation times (the slower of tracer and grains): the ballistic
-        # part of the MSD then biases the Einstein and Green-Kubo estimators by ~e^-10, and
-        # the error of D0* depends on the number of blocks, not on their length
-        k = sim.k
-        nu0 = k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * math.sqrt(8 / math.pi * (1 + 1 / sim.p.mu))
-        rate = min(nu0 * 2 * k["M"] + k["gamma0"], 1 / sim.tau_c + k["gamma"])
-        L = 20 / rate
+    # 20 velocity relaxation times: the ballistic part of the MSD then biases the Einstein
+    # estimator by (2/x) e^(-x/2) ~ 7e-6 at x = 20 relaxation times per block (-0.5 % at the 7-8
+    # of the rates at T_ex used before 2026-12-25: docs/non_gaussian_state.md, step 5), and the
+    # error of D0* depends on the number of blocks, not on their length
+    L = c.block * sim.tau_c if c.block > 0 else 20 / relaxation_rate(sim.p)
     unit = 2 * c.sample_every  # both halves of a block are whole numbers of sampling intervals
     return unit * max(1, 2 * round(L / sim.h / 2) // unit)
 
