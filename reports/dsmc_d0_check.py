@@ -40,7 +40,7 @@ POINT_KEYS = tuple(LIGHT)
 def _run(job):
     point, cfg = job
     r = dsmc.run(dsmc.Params(**point), dsmc.Config(**cfg), progress=False)
-    return {**point, **cfg, "wall_s": r["wall_s"], **{k: r[k] for k in KEYS}, **{f"{k}_err": r[f"{k}_err"] for k in KEYS}}
+    return {**point, **cfg, "wall_s": r["wall_s"], "remove_drift": r["remove_drift"], **{k: r[k] for k in KEYS}, **{f"{k}_err": r[f"{k}_err"] for k in KEYS}}
 
 
 def _key(point, cfg):
