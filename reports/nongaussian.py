@@ -55,32 +55,57 @@ def simulated(record: dict) -> dict:
     return reference(record, host_n(record))
 
 
-def d0_rows(points) -> tuple[list[str], dict]:
-    """D0* at the campaign points: DSMC, D0*[1] on the Gaussian and the Sonine state, D0*[8] on
-    the Gaussian state (the generated N-th order scene), with z and chi^2/n of each."""
+def d0_theory(p: dict) -> dict:
+    """D0* of the DSMC record ``p``'s simulated system (``simulated``): G[1], S[1] (4.12 on the
+    Gaussian and the Sonine state) and G[8], S[8] (the generated 8th order scenes)."""
     import numpy as np
 
     import sonine_gen
 
+    res, inf = simulated(p), reference(p)
+    args = {k: np.array([p[k]]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")}
+    out = {"G[1]": float(res["gaussian"]["D0_1"]), "S[1]": float(res["sonine"]["D0_1"])}
+    # the finite-N host scales D0*[8] as it scales D0*[1]: a shift of 1e-4 whose own order
+    # dependence is below 1e-6
+    for key, state, ref in (("G[8]", "gaussian", "gaussian"), ("S[8]", "sonine", "sonine")):
+        d8 = sonine_gen.evaluate(**args, order=8, reference_state=state)["D0_8"][0]
+        out[key] = float(d8 * res[ref]["D0_1"] / inf[ref]["D0_1"])
+    return out
+
+
+def d0_rows(points) -> tuple[list[str], dict]:
+    """D0* at the campaign points: DSMC, D0*[1] and D0*[8] on the Gaussian and the Sonine state
+    (``d0_theory``), with z and chi^2/n of each."""
     rows = []
     chi2 = {k: [] for k in ("G[1]", "S[1]", "G[8]", "S[8]")}
     for p in points:
-        res, inf = simulated(p), reference(p)
-        g1, s1 = (float(res[k]["D0_1"]) for k in ("gaussian", "sonine"))
-        args = {k: np.array([p[k]]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")}
-        # the finite-N host (``simulated``) scales D0*[8] as it scales D0*[1]: a shift of 1e-4
-        # whose own order dependence is below 1e-6
-        g8 = float(sonine_gen.evaluate(**args, order=8)["D0_8"][0] * g1 / inf["gaussian"]["D0_1"])
-        s8 = float(sonine_gen.evaluate(**args, order=8, reference_state="sonine")["D0_8"][0]
-                   * s1 / inf["sonine"]["D0_1"])
-        vals = {"G[1]": g1, "S[1]": s1, "G[8]": g8, "S[8]": s8}
+        vals = d0_theory(p)
         zs = {k: (p["D0"] - v) / p["D0_err"] for k, v in vals.items()}
         for k, z in zs.items():
             chi2[k].append(z * z)
+        g1, s1, g8 = vals["G[1]"], vals["S[1]"], vals["G[8]"]
         rows.append(f"| {p['mu']:g} | {p['omega']:g} | {p['alpha']:g} | {p['alpha0']:g} | "
                     f"{p['D0']:.5f} ± {p['D0_err']:.5f} | " + " | ".join(f"{vals[k]:.5f}" for k in vals) + " | "
                     + " | ".join(f"{zs[k]:+.1f}" for k in vals) + f" | {g8 / g1 - 1:+.1e} | {s1 / g1 - 1:+.1e} |")
     return rows, {k: sum(v) / len(v) for k, v in chi2.items()}
+
+
+def rerun_rows(strong: list[dict], reruns: list[dict]) -> list[str]:
+    """tau0 and D0* at the points ``reruns`` (d0_check) repeats: every run, strong.json's first,
+    with its time step and block length, against the Sonine state of the simulated system (S[8]
+    for D0*).  d0_check's automatic blocks followed the rule of rates at T_ex (before 2026-12-25)."""
+    rows = ["| μ | α | T_ex* | run | dt/τ_c | block/τ_c | τ0 | z | D0* | z S[8] |", "|---|" + "---|" * 9]
+    for key in dict.fromkeys(tuple(r[k] for k in STATE["point"]) for r in reruns):
+        runs = [r for r in strong + reruns if tuple(r[k] for k in STATE["point"]) == key]
+        t0, d8 = float(simulated(runs[0])["sonine"]["tau0"]), d0_theory(runs[0])["S[8]"]
+        for r in runs:
+            block = r.get("block_length_tau_c") or r.get("block")
+            rows.append(f"| {r['mu']:g} | {r['alpha']:g} | {r['tex']:g} | {'strong' if r in strong else 'd0_check'} "
+                        f"seed {r['seed']} | {r.get('dt', r.get('dt_tau_c')):g} | "
+                        f"{f'{block:.1f}' if block else 'T_ex rule'} | {r['tau0']:.5f} ± {r['tau0_err']:.5f} | "
+                        f"{(r['tau0'] - t0) / r['tau0_err']:+.1f} | {r['D0']:.5f} ± {r['D0_err']:.5f} | "
+                        f"{(r['D0'] - d8) / r['D0_err']:+.1f} |")
+    return rows
 
 
 def table(points) -> tuple[list[str], dict]:
@@ -266,16 +291,18 @@ def _chi2_lines(chi2) -> list[str]:
             *[f"| {s} | " + " | ".join(f"{chi2[(s, k)]:.2f}" for k in KEYS) + " |" for s in ("gaussian", "sonine")]]
 
 
+def load_records(name: str) -> list[dict]:
+    """docs/dsmc/``name`` ([] if absent), with d0_check's sizes under the record names N, N0."""
+    path = ROOT / "docs" / "dsmc" / name
+    recs = json.loads(path.read_text()) if path.exists() else []
+    return [{"N": r.get("n_grains"), "N0": r.get("n_tracers"), **r} for r in recs]
+
+
 def same_state_sets(points: list[dict], strong: list[dict]) -> dict:
     """The records for ``same_state_rows``: drift removed and drift kept (``*_drift.json``) apart."""
-    dsmc = ROOT / "docs" / "dsmc"
-    def load(name):  # d0_check's records name the sizes as its Config does
-        recs = json.loads((dsmc / name).read_text()) if (dsmc / name).exists() else []
-        return [{"N": r.get("n_grains"), "N0": r.get("n_tracers"), **r} for r in recs]
-
-    return {"campaign": points, "strong + d0_check": strong + load(D0_CHECK.name),
-            "campaign_drift": load("campaign_drift.json"),
-            "strong_drift + d0_check_drift": load("strong_drift.json") + load("d0_check_drift.json")}
+    return {"campaign": points, "strong + d0_check": strong + load_records(D0_CHECK.name),
+            "campaign_drift": load_records("campaign_drift.json"),
+            "strong_drift + d0_check_drift": load_records("strong_drift.json") + load_records("d0_check_drift.json")}
 
 
 def main() -> None:
@@ -345,6 +372,13 @@ def main() -> None:
         *(["| χ²/n | " + " | ".join(d0s_chi2) + " |", "|---|" + "---|" * len(d0s_chi2),
            "| D0* | " + " | ".join(f"{v:.2f}" for v in d0s_chi2.values()) + " |", "",
            null_line(d0s_chi2, len(d0s), strong[0]["n_blocks"])] if strong else ["(not run)"]),
+        "",
+        "Reruns of strong.json's points (`python -m reports.dsmc_d0_check` → `docs/dsmc/d0_check.json`): new",
+        "seeds, one run with dt/4 and two with blocks three times as long, against the Sonine state of the simulated",
+        "system. Their automatic blocks followed the rule of rates at T_ex (7–8 steady-state relaxation times at",
+        "T_ex* = 100, 10–12 at T_ex* = 10); strong.json's are 20 of them (`dsmc.relaxation_rate`).",
+        "",
+        *rerun_rows(strong, load_records(D0_CHECK.name)),
         "",
         "![a2, a2,0 and the residuals](figures/nongaussian.png)",
         "",
