@@ -13,6 +13,10 @@ two cores; seeded, so the numbers are reproduced).
 phi = 0.3, T_ex* = 10, where docs/dsmc/strong.json's a2 = 0.0123 +- 0.0007 is 2.5 sigma below
 the theory's 0.0141 with or without a3, docs/nongaussian_a3.md): five times the grains, a
 quarter of the time step; writes docs/dsmc/bias_a2.json (about 13 minutes on two cores).
+
+``--rerun``: the disputed point again with the grains' drift removed (the runs above kept it)
+and blocks of the steady state's relaxation times: two seeds at N = 2000 and one at N = 10^4;
+writes docs/dsmc/bias_rerun.json (about 8 minutes on two cores).
 """
 
 from __future__ import annotations
@@ -33,6 +37,8 @@ RUNS = [(10000, 0.02, 7, 20), (2000, 0.005, 8, 20), (2000, 0.02, 9, 40)]  # (gra
 POINT_A2 = Params(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.3, tex=10.0)
 RUNS_A2 = [(10000, 0.02, 11, 20), (2000, 0.005, 12, 20)]
 OUT_A2 = ROOT / "docs" / "dsmc" / "bias_a2.json"
+RUNS_RERUN = [(2000, 0.02, 10, 20), (2000, 0.02, 11, 20), (10000, 0.02, 12, 20)]
+OUT_RERUN = ROOT / "docs" / "dsmc" / "bias_rerun.json"
 KEYS = ("theta", "tau0", "a2", "a2_0")
 
 
@@ -42,7 +48,8 @@ def one(run, point=POINT) -> dict:
     steps = _block_steps(sim)
     sim.burn_in()
     blocks = [sim.block(steps) for _ in range(nb)]
-    out = {"N": n, "dt_tau_c": dt, "seed": seed, "n_blocks": nb, "h_sigma_units": sim.h}
+    out = {"N": n, "dt_tau_c": dt, "seed": seed, "n_blocks": nb, "h_sigma_units": sim.h,
+           "remove_drift": sim.c.remove_drift, "block_length_tau_c": steps * dt}
     for k in KEYS:
         x = np.array([b[k] for b in blocks])
         out[k], out[f"{k}_err"] = float(x.mean()), float(x.std(ddof=1) / np.sqrt(len(x)))
@@ -52,7 +59,8 @@ def one(run, point=POINT) -> dict:
 
 def main(argv=None) -> None:
     argv = sys.argv[1:] if argv is None else argv
-    point, runs, out = (POINT_A2, RUNS_A2, OUT_A2) if "--a2" in argv else (POINT, RUNS, OUT)
+    point, runs, out = ((POINT_A2, RUNS_A2, OUT_A2) if "--a2" in argv else (POINT, RUNS_RERUN, OUT_RERUN)
+                        if "--rerun" in argv else (POINT, RUNS, OUT))
     with ProcessPoolExecutor(2) as ex:
         res = list(ex.map(one, runs, [point] * len(runs)))
     out.write_text(json.dumps(res, indent=1) + "\n")
