@@ -170,8 +170,10 @@ def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
                                                          order=8, reference_state="sonine").items()}
     inf, few = (reference(vars(p), n)["sonine"] for n in (None, 40))
     want = {"theta": th["theta"], "tau0": float(few["tau0"]), "D0": th["D0_8"] * float(few["D0_1"] / inf["D0_1"])}
-    run = {rd: dsmc.run(p, dsmc.Config(n_grains=40, n_tracers=1000, n_blocks=10, seed=21, remove_drift=rd),
-                        progress=False) for rd in (True, False)}
+    # blocks of 37.6 tau_c, 11 relaxation times (the automatic 20 take twice as long): an Einstein
+    # remainder of 8e-4 of D0*, against errors of 1 % and a drift effect of 17 %
+    run = {rd: dsmc.run(p, dsmc.Config(n_grains=40, n_tracers=1000, n_blocks=10, seed=21, remove_drift=rd,
+                                       block=37.6), progress=False) for rd in (True, False)}
     clean, drift = run[True], run[False]
     assert clean["remove_drift"] and not drift["remove_drift"]
     for key in ("theta", "tau0", "D0"):
