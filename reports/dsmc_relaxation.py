@@ -1,5 +1,5 @@
 """`make dsmc-relaxation`: the two linear relaxation rates of the homogeneous state measured by
-DSMC (sonine_gen.simulation.dsmc.relaxation) against the theory's A and C and relax_ratio = C/A
+DSMC (sonine_gen.simulation.relaxation.measure_rate) against the theory's A and C and relax_ratio = C/A
 (docs/resonance.md), at three points of the paper's Fig. 13 plane (d = 3, alpha = alpha0 = 1,
 phi = 0.2, T_ex* = 0.1, sigma0/sigma = 1.9) on both sides of the resonance at m0/m = 4.41.
 Writes docs/dsmc/relaxation.json and .md; about 15 minutes."""
@@ -11,7 +11,7 @@ import math
 from pathlib import Path
 
 from reports.markdown import table
-from sonine_gen.simulation import dsmc
+from sonine_gen.simulation import dsmc, relaxation
 from sonine_gen.validation.reference import reference
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "dsmc"
@@ -23,8 +23,8 @@ def main() -> int:
     OUT.mkdir(parents=True, exist_ok=True)
     rows = []
     for p in POINTS:
-        a = dsmc.relaxation(p, CONFIG, mode="theta", replicas=4)
-        c = dsmc.relaxation(p, CONFIG, mode="tau0", replicas=4)
+        a = relaxation.measure_rate(p, CONFIG, mode="theta", replicas=4)
+        c = relaxation.measure_rate(p, CONFIG, mode="tau0", replicas=4)
         ratio = c["rate"] / a["rate"]
         err = abs(ratio) * math.hypot(a["rate_err"] / a["rate"], c["rate_err"] / c["rate"])
         th = float(reference(**vars(p), dps=30, internals=True)["relax_ratio"])

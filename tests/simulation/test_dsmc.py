@@ -11,7 +11,7 @@ import pytest
 
 import sonine_gen
 from sonine_gen import cli
-from sonine_gen.simulation import dsmc
+from sonine_gen.simulation import dsmc, relaxation
 SMALL = dict(n_grains=1000, n_tracers=1000)
 
 
@@ -128,13 +128,13 @@ def test_relaxation_rate_of_theta_elastic():
     linear, so A = -2 gamma* (units of nu).  A small run (noise ~6 %) within 25 %; the
     resonance study with the tau0 rate C is `make dsmc-relaxation` (docs/dsmc/relaxation.md)."""
     p = dsmc.Params(3.0, 1.9, 1.0, 1.0, 0.2, 1.0)
-    r = dsmc.relaxation(p, dsmc.Config(n_grains=5000, n_tracers=50, dt=0.01, seed=2), mode="theta",
+    r = relaxation.measure_rate(p, dsmc.Config(n_grains=5000, n_tracers=50, dt=0.01, seed=2), mode="theta",
                         replicas=2, progress=False)
     want = -2 * float(sonine_gen.evaluate(**vars(p))["gamma"])
     assert abs(r["theory"] / want - 1) < 1e-10
     assert abs(r["rate"] / want - 1) < 0.25 and np.isfinite(r["rate_err"])
     with pytest.raises(ValueError, match="mode"):
-        dsmc.relaxation(p, mode="x")
+        relaxation.measure_rate(p, mode="x")
 
 
 def test_batch_stats_tells_independent_from_correlated_blocks():
