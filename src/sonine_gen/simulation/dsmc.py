@@ -323,8 +323,7 @@ def relaxation_rate(params: Params) -> float:
     p = params
     pts = {k: np.array([getattr(p, k), v]) for k, v in (("mu", 1.0), ("omega", 1.0), ("alpha0", p.alpha))}
     r = evaluate(**pts, alpha=np.full(2, p.alpha), phi=np.full(2, p.phi), tex=np.full(2, p.tex))
-    n = 6 * p.phi / math.pi
-    return float(np.min(n * np.sqrt(2 * r["theta"]) * (r["nu1"] + r["gamma0"])))
+    return float(np.min(p.rates()["n"] * np.sqrt(2 * r["theta"]) * (r["nu1"] + r["gamma0"])))
 
 
 def _block_steps(sim: Simulation) -> int:
