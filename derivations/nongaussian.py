@@ -139,12 +139,33 @@ def steady_residuals(dim: int = 3, bilinear: bool = False) -> dict:
     back = {M: 1 / (1 + mu), beta: mu / tau0, d: dim}
     t = {k: v.subs(back) for k, v in tracer_rates(bilinear).items()}
     g, g0 = lam / sp.sqrt(theta), lam0 / sp.sqrt(theta)
+    # the time-dependent balances (s = nu t): theta relaxes by the grains' energy balance, tau0 =
+    # T0/T by both, a2 and a2_0 by their fourth moments
+    dth, da2 = _relaxation(g, 1 / theta, h["zeta"], h["C4"], a2)
+    dT0, da20 = _relaxation(g0, 1 / (theta * tau0), t["zeta0"], t["C40"], a2_0)
     return {"theta": h["zeta"] - 2 * g * (1 / theta - 1),
             "a2": -4 * g * a2 + 2 * h["zeta"] + h["C4"],
             "tau0": tau0 * t["zeta0"] + 2 * g0 * (tau0 - 1 / theta),
             "a2_0": -4 * g0 * a2_0 + 2 * t["zeta0"] + t["C40"],
             "unknowns": (theta, a2, tau0, a2_0), "params": (mu, alpha, alpha0, lam, lam0, chi, chi0, sbar),
-            "nu1": nu1_rate().subs(back), "nu1_args": (mu, tau0, alpha0, a2, chi0, sbar)}
+            "nu1": nu1_rate().subs(back), "nu1_args": (mu, tau0, alpha0, a2, chi0, sbar),
+            "rates": {"theta": theta * dth, "a2": da2, "tau0": tau0 * (dT0 - dth), "a2_0": da20},
+            "zeta": h["zeta"] / chi}
+
+
+def _relaxation(g, tex_over_T, zeta, C4, cumulant):
+    """(d ln T/ds, d a/ds) of one species away from its steady state, s = nu t, with the
+    Fokker-Planck bath of 2.7 (drag g per nu, noise at T_ex): dT/ds = -zeta T + 2 g (T_ex - T),
+    d<V^4>/ds = -4 g <V^4> + 4 (d+2) g (T_ex/m) <V^2> + C4, <V^2> = d T/m and
+    <V^4> = d(d+2)(T/m)^2 (1 + a) (C4 in units of d(d+2)(T/m)^2 per nu).  Derived here, with T
+    free, and returned in the ratio T_ex/T (then free of T, set to 1; tests/derivations/
+    test_nongaussian.py checks they vanish with the residuals above)."""
+    T, Tex, m, V4 = sp.symbols("T T_ex m V4", positive=True)
+    dT = -zeta * T + 2 * g * (Tex - T)
+    dV4 = -4 * g * V4 + 4 * (d + 2) * g * (Tex / m) * (d * T / m) + C4 * d * (d + 2) * (T / m) ** 2
+    y = V4 / (d * (d + 2) * (T / m) ** 2)  # 1 + a, as a function of <V^4> and T
+    da = (sp.diff(y, V4) * dV4 + sp.diff(y, T) * dT).subs(V4, d * (d + 2) * (T / m) ** 2 * (1 + cumulant))
+    return tuple(e.xreplace({Tex: tex_over_T * T}).subs({d: 3, T: 1}) for e in (dT / T, da))  # free of T
 
 
 # ----------------------------------------------------------------- the generated coefficients

@@ -72,14 +72,16 @@ def segregation_scene() -> Scene:
 
 
 STATE_KEYS = ["chi", "chi0", "R", "R0", "theta", "tau0", "gamma", "gamma0", "relax_A", "relax_C",
-              "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0", "pstar", "xi"]
+              "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0", "phi_dmu0", "pstar", "xi",
+              "phi_dlnchi", "phi_dlnchi0", "phi_dlnR", "phi_dlnlam", "phi_dlnlam0"]
 #: the state of the dilute scene that the N-th order runtime needs (chi0 = R0/R = 1 there)
 STATE_DILUTE_KEYS = ["theta", "tau0", "gamma", "gamma0", "zeta", "Phi", "Delta_theta0", "phi_Delta_phi0",
                      "phi_dmu0", "pstar", "xi"]
 
 STATE_DOC = """Steady state and closures of the general d = 3 suspension, for the fast paths beside the
 Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*, and for D^T*, D* the
-derivatives of tau0, p*, xi, phi d(mu0/T)/dphi and Phi) and the DSMC (contact values, drags
+derivatives of tau0, p*, xi, phi d(mu0/T)/dphi and Phi; the closures' density derivatives for the
+non-Gaussian state's) and the DSMC (contact values, drags
 R, R0 and the relaxation rates A, C that size its runs).  Same inputs and values as
 tracer_d3; everything else is pruned."""
 

@@ -6,7 +6,8 @@
 
 """Steady state and closures of the general d = 3 suspension, for the fast paths beside the
 Sonine modules: the N-th Sonine runtime (chi0, theta, tau0, gamma0*, and for D^T*, D* the
-derivatives of tau0, p*, xi, phi d(mu0/T)/dphi and Phi) and the DSMC (contact values, drags
+derivatives of tau0, p*, xi, phi d(mu0/T)/dphi and Phi; the closures' density derivatives for the
+non-Gaussian state's) and the DSMC (contact values, drags
 R, R0 and the relaxation rates A, C that size its runs).  Same inputs and values as
 tracer_d3; everything else is pruned.
 
@@ -38,6 +39,11 @@ Outputs of :func:`evaluate` (``OUTPUTS``: key -> meaning; dict of float64 arrays
 * ``phi_dmu0``: phi d(mu0/T)/dphi, density derivative of the tracer's chemical potential (5.3)
 * ``pstar``: p*, reduced pressure (3.15)
 * ``xi``: xi = p* + phi dp*/dphi (Sec. VIII)
+* ``phi_dlnchi``: phi dln chi/dphi, density derivative of the grains' contact value (5.1)
+* ``phi_dlnchi0``: phi dln chi0/dphi, density derivative of the tracer-grain contact value (5.2)
+* ``phi_dlnR``: phi dln R/dphi, density derivative of the grains' drag (2.10)
+* ``phi_dlnlam``: phi dln lambda/dphi, density derivative of the grains' reduced drag lambda (2.20)
+* ``phi_dlnlam0``: phi dln lambda0/dphi, density derivative of the tracer's reduced drag lambda0 (3.10b)
 """
 
 import numpy
@@ -77,6 +83,11 @@ OUTPUTS = {
     'phi_dmu0': "phi d(mu0/T)/dphi, density derivative of the tracer's chemical potential (5.3)",
     'pstar': 'p*, reduced pressure (3.15)',
     'xi': 'xi = p* + phi dp*/dphi (Sec. VIII)',
+    'phi_dlnchi': "phi dln chi/dphi, density derivative of the grains' contact value (5.1)",
+    'phi_dlnchi0': 'phi dln chi0/dphi, density derivative of the tracer-grain contact value (5.2)',
+    'phi_dlnR': "phi dln R/dphi, density derivative of the grains' drag (2.10)",
+    'phi_dlnlam': "phi dln lambda/dphi, density derivative of the grains' reduced drag lambda (2.20)",
+    'phi_dlnlam0': "phi dln lambda0/dphi, density derivative of the tracer's reduced drag lambda0 (3.10b)",
 }
 OUTPUT_KEYS = tuple(OUTPUTS)
 
@@ -241,4 +252,9 @@ def _block(mu, omega, alpha, alpha0, phi, tex):
         'phi_dmu0': phi_dmu0,
         'pstar': pstar,
         'xi': dpstar,
+        'phi_dlnchi': phi_dlnchi,
+        'phi_dlnchi0': phi_dlnchi0,
+        'phi_dlnR': phi_dlnR,
+        'phi_dlnlam': phi_dlnlam,
+        'phi_dlnlam0': phi_dlnlam0,
     }

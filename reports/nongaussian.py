@@ -44,6 +44,12 @@ def reference(point: dict, n_grains: int | None = None) -> dict:
     return nongaussian_mp.solve(point, _model(), n_grains=n_grains)
 
 
+def first_order_reference(point: dict) -> dict:
+    """D^T*[1], D*[1], Lambda and the normal solution's derivatives on the Sonine state at 30+
+    digits (``nongaussian_mp.first_order``); the tests use it too."""
+    return nongaussian_mp.first_order(point, _model())
+
+
 def host_n(record: dict) -> int | None:
     """The grains of a DSMC record whose drift was removed (its tracers meet a host (N - 1)/N as
     warm as theta says), else None: the records made with the drift kept measure the lab frame."""

@@ -110,3 +110,25 @@ def test_bilinear_cooling_rate_is_brilliantov_poeschel():
     z0 = z.coeff(ng.a2, 0)
     assert sp.simplify(z.coeff(ng.a2, 1) / z0 - sp.Rational(3, 16)) == 0
     assert sp.simplify(z.coeff(ng.a2, 2) / z0 - sp.Rational(9, 1024)) == 0
+
+
+def test_the_time_dependent_balances_rest_on_the_steady_equations():
+    """The derived relaxation balances (``steady_residuals(3)["rates"]``) against the steady
+    residuals, exact identities: d theta/ds = -theta r_theta, d a2/ds = r_a2 + 2 a2 r_theta
+    (the energy balance inside the cumulant's), and the tracer's alike, so their zeros are
+    the four-equation state the runtime solves; checked at a rational point (the tracer's
+    balance has 36000 operations expanded, too many for a symbolic simplify in the suite)."""
+    m = ng.steady_residuals(3)
+    th, a2, t0, b0 = m["unknowns"]
+    r = m["rates"]
+    point = dict(zip(m["unknowns"] + m["params"], [sp.Rational(4, 5), sp.Rational(3, 100), sp.Rational(11, 10),
+                                                    sp.Rational(-1, 50), sp.Rational(7, 3), sp.Rational(3, 5),
+                                                    sp.Rational(4, 5), sp.Rational(3, 2), sp.Rational(2, 3),
+                                                    sp.Rational(5, 4), sp.Rational(6, 5), sp.Rational(3, 2)]))
+    assert sp.simplify(r["theta"] + th * m["theta"]) == 0
+    assert sp.simplify(r["a2"] - m["a2"] - 2 * a2 * m["theta"]) == 0
+    for got, want in ((r["tau0"], t0 * (m["theta"] - m["tau0"] / t0)),
+                      (r["a2_0"], m["a2_0"] + 2 * b0 * m["tau0"] / t0)):
+        diff = (got - want).xreplace(point).evalf(40)
+        assert abs(diff) < 1e-35 * (1 + abs(want.xreplace(point).evalf(40))), diff
+    assert not any(e.has(sp.Symbol("T")) for e in r.values())

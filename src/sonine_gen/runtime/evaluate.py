@@ -18,7 +18,7 @@ from sonine_gen.generated import tracer_d2 as _disks
 from sonine_gen.generated import tracer_d3 as _general
 from sonine_gen.generated import tracer_dilute_d3 as _dilute
 from sonine_gen.generated import tracer_dry_d3 as _dry
-from sonine_gen.runtime import higher_order, host, nongaussian
+from sonine_gen.runtime import higher_order, host, nongaussian, normal_solution
 from sonine_gen.runtime.domain import check
 
 OUTPUT_KEYS = _general.OUTPUT_KEYS
@@ -117,9 +117,12 @@ def evaluate(mu, omega, alpha, alpha0, phi, tex, order=2, method="auto", scene="
     ``reference_state`` (:data:`REFERENCE_STATES`): ``"gaussian"`` is the paper's steady state
     (both species Maxwellian); ``"sonine"`` solves theta, tau0 and the fourth cumulants ``a2``,
     ``a2_0`` together (:func:`sonine_gen.runtime.nongaussian.state`, docs/non_gaussian_state.md) and returns the keys
-    that are derived on it: :data:`SONINE_KEYS` and ``D0_n``, ``DU_n`` for n = 1..order
-    (generated orders only).  D^T*, D* and Lambda are not formed there: their sources need
-    the state's theta and phi derivatives with the cumulants, which are not derived.
+    that are derived on it: :data:`SONINE_KEYS`, ``D0_n``, ``DU_n`` for n = 1..order
+    (generated orders only) and the first Sonine order of D^T*, D* and Lambda (``DT_1``,
+    ``D_1``, ``Lambda_1``, ``Lambda_g_1``, ``detT_1``) with the normal solution's derivatives
+    of the four-equation state (:data:`SONINE_FIRST_ORDER_KEYS`,
+    :mod:`sonine_gen.runtime.normal_solution`).  Their higher orders need the grains' own
+    first-order distribution on that state and are not formed.
 
     ``domain`` (:data:`sonine_gen.runtime.domain.DOMAINS`): with ``"tested"`` (the default),
     inputs outside the tested float64 domain (:data:`sonine_gen.runtime.domain.TESTED`) raise
@@ -191,20 +194,22 @@ def _higher_orders(order: int, out: dict, inputs: dict, state: dict, hs: dict, d
 
 #: the keys of ``evaluate(reference_state="sonine")`` besides D0_n, DU_n (runtime.nongaussian)
 SONINE_KEYS = nongaussian.STATE_KEYS
+#: and its first-order D^T*, D*, Lambda with the normal solution's derivatives (runtime.normal_solution)
+SONINE_FIRST_ORDER_KEYS = normal_solution.KEYS
 
 
 def _on_sonine_state(inputs: dict, order: int, path: str) -> dict:
-    """:data:`SONINE_KEYS`, ``D0_1..D0_order`` and ``DU_1..DU_order`` on the Sonine state."""
+    """:data:`SONINE_KEYS`, :data:`SONINE_FIRST_ORDER_KEYS`, ``D0_1..D0_order`` and
+    ``DU_1..DU_order`` on the Sonine state."""
     if path != "generated":
         raise ValueError(f"reference_state='sonine' is formed from the generated scenes: scene='full', method "
                          f"'auto' or 'generated', orders 1..{GENERATED_ORDER} (got path {path!r}, order {order})")
-    st = nongaussian.state(**inputs)
-    shape = st["tau0"].shape
-    flat = {k: v.ravel() for k, v in st.items()}
-    b = {k: np.broadcast_to(np.asarray(inputs[k], dtype=float), shape).ravel() for k in ("mu", "omega", "alpha0")}
-    out = dict(st)
+    flat, parts = nongaussian.solve_flat(**inputs)
+    shape = flat.pop("shape")
+    out = {k: flat[k].reshape(shape) for k in SONINE_KEYS}
+    out.update({k: v.reshape(shape) for k, v in normal_solution.transport(flat, parts).items()})
     if order > 1:
-        d0, du = nongaussian.d0_orders(flat, b["mu"], b["omega"], b["alpha0"], order)
+        d0, du = nongaussian.d0_orders(flat, parts["mu"], parts["omega"], parts["alpha0"], order)
     else:  # the first order's sources are the Maxwellian's on any isotropic state (4.12)
         d0, du = [flat["D0_1"]], [((flat["gamma0"] - flat["gamma"]) / flat["tau0"]) * flat["D0_1"]]
     for n, (v, u) in enumerate(zip(d0, du), 1):

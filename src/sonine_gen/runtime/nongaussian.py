@@ -102,11 +102,21 @@ def state(mu, omega, alpha, alpha0, phi, tex) -> dict[str, np.ndarray]:
     """The first-order Sonine steady state (:data:`STATE_KEYS`) at the inputs of ``state_d3``
     (validated there; numpy broadcasting); ``D0_1`` = tau0/(nu1* + gamma0*) (4.12) with nu1*
     corrected by the grains' a2."""
+    out, _ = solve_flat(mu, omega, alpha, alpha0, phi, tex)
+    shape = out.pop("shape")
+    return {k: out[k].reshape(shape) for k in STATE_KEYS}
+
+
+def solve_flat(mu, omega, alpha, alpha0, phi, tex) -> tuple[dict, dict]:
+    """(the state of :func:`state` as 1-d arrays, with "shape" the inputs' broadcast shape;
+    the parts it was solved from: "gaussian", the ``state_d3`` outputs (1-d), "host" and
+    "tracer", the generated rates of ``nongaussian_d3`` at alpha and at the root tau0, "cs" =
+    chi0 sbar^2 and the 1-d inputs) for :mod:`sonine_gen.runtime.normal_solution`."""
     g = state_d3.evaluate(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi, tex=tex)
     shape = g["theta"].shape
     b = {k: np.broadcast_to(np.asarray(v, dtype=float), shape).ravel()
-         for k, v in dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0).items()}
-    gs = {k: g[k].ravel() for k in ("theta", "tau0", "gamma", "gamma0", "chi", "chi0")}
+         for k, v in dict(mu=mu, omega=omega, alpha=alpha, alpha0=alpha0, phi=phi).items()}
+    gs = {k: v.ravel() for k, v in g.items()}
     sqrt_theta = np.sqrt(gs["theta"])
     lam, lam0 = gs["gamma"] * sqrt_theta, gs["gamma0"] * sqrt_theta  # gamma* = lambda theta^(-1/2) (2.20)
     host_c = nongaussian_d3.evaluate(mu=1.0, alpha=b["alpha"], alpha0=1.0, tau0_m1=0.0)  # the host part only
@@ -118,8 +128,8 @@ def state(mu, omega, alpha, alpha0, phi, tex) -> dict[str, np.ndarray]:
     nu1 = cs * (c["nu1_g"] + c["nu1_a2"] * a2)
     out = {"theta": 1.0 / (1.0 + u) ** 2, "tau0": tau0, "a2": a2, "a2_0": a20, "gamma": lam * (1.0 + u),
            "gamma0": gamma0, "zeta": gs["chi"] * (host_c["zeta_g"] + host_c["zeta_a2"] * a2), "zeta0": zeta0,
-           "nu1": nu1, "chi0": gs["chi0"], "D0_1": tau0 / (nu1 + gamma0)}
-    return {k: out[k].reshape(shape) for k in STATE_KEYS}
+           "nu1": nu1, "chi0": gs["chi0"], "D0_1": tau0 / (nu1 + gamma0), "shape": shape}
+    return out, {"gaussian": gs, "host": host_c, "tracer": c, "cs": cs, **b}
 
 
 def d0_orders(st: dict, mu, omega, alpha0, order: int) -> tuple[list[np.ndarray], list[np.ndarray]]:

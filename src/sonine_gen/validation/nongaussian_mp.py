@@ -30,14 +30,19 @@ class Model:
 
     residuals: tuple
     nu1: object
+    rates: tuple  # d/ds of KEYS away from the steady state (s = nu t)
+    zeta: object  # zeta*(a2) per chi, in (a2, alpha)
 
 
 def compile_model(model: dict) -> Model:
     """``model``: the dict of ``steady_residuals`` (residuals by key, "unknowns", "params",
-    "nu1", "nu1_args")."""
+    "nu1", "nu1_args", "rates" by key, "zeta" per chi)."""
     args = tuple(model["unknowns"]) + tuple(model["params"])
+    a2, alpha = model["unknowns"][1], model["params"][1]
     return Model(tuple(sp.lambdify(args, model[k], modules="mpmath") for k in KEYS),
-                 sp.lambdify(model["nu1_args"], model["nu1"], modules="mpmath"))
+                 sp.lambdify(model["nu1_args"], model["nu1"], modules="mpmath"),
+                 tuple(sp.lambdify(args, model["rates"][k], modules="mpmath") for k in KEYS),
+                 sp.lambdify((a2, alpha), model["zeta"], modules="mpmath"))
 
 
 def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None) -> dict:
@@ -68,3 +73,62 @@ def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None)
             s["nu1"] = model.nu1(mu, s["tau0"], al0, s["a2"], c0, sbar)
             s["D0_1"] = s["tau0"] / (s["nu1"] + st.lam0() / mp.sqrt(s["theta"] * shrink))  # 4.12
         return {"gaussian": gauss, "sonine": son}
+
+
+def first_order(point: dict, model: Model, dps: int = 30) -> dict:
+    """D^T*[1], D*[1], Lambda (8.3) and the normal solution's derivatives on the Sonine state at
+    ``point`` (mpf; keys of ``runtime.normal_solution.KEYS`` but detT_1, rate_T).  The tangent of
+    the invariant curve is the eigenvector of the 4 x 4 Jacobian of ``model.rates`` (numerical
+    derivatives, ``mpmath.eig``) that leans most on theta; the phi derivatives solve the
+    invariance differentiated along phi (closures at phi e^(+-h)).  Then 4.11 and 4.13 at the
+    first order with the reference's p*, xi, phi d(mu0/T)/dphi and K0 terms, nu1*(a2), the
+    shift 2 gamma*/theta + T dzeta*/dT and Phi = n dzeta/dn - 2 gamma* (1/theta - 1) phi dln R."""
+    with mp.workdps(dps + 10):
+        son = solve(point, model, dps + 10)["sonine"]
+        mu, om, al, al0, phi, tex = (mp.mpf(point[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex"))
+        st = ref._State(mu, om, al, al0, phi, tex)
+        sbar = (1 + om) / 2
+
+        def params(p):
+            return (mu, al, al0, st.lam(p), st.lam0(p), ref.chi(p), ref.chi0(p, om), sbar)
+
+        x = [son[k] for k in KEYS]
+
+        def rate(i, y, p=phi):
+            return model.rates[i](*y, *params(p))
+
+        def moved(j, v):
+            return [v if k == j else x[k] for k in range(4)]
+
+        J = mp.matrix(4, 4)
+        for i in range(4):
+            for j in range(4):
+                J[i, j] = mp.diff(lambda v: rate(i, moved(j, v)), x[j])
+        E, V = mp.eig(J)
+        k = max(range(4), key=lambda n: abs(V[0, n]) / mp.norm([V[i, n] for i in range(4)]))
+        h = [V[i, k] / V[0, k] for i in range(4)]  # d(theta, a2, tau0, a2_0)/d theta
+        P = [ref.phi_deriv(lambda p: rate(i, x, p), phi) for i in range(4)]
+        A = mp.matrix(3, 3)
+        for i in range(3):
+            for j in range(3):
+                A[i, j] = J[i + 1, j + 1] - h[i + 1] * J[0, j + 1]
+        g = mp.lu_solve(A, mp.matrix([h[i + 1] * P[0] - P[i + 1] for i in range(3)]))  # phi d(a2, tau0, a2_0)/dphi
+        th, a2, t0 = son["theta"], son["a2"], son["tau0"]
+        c, c0, lam, lam0 = ref.chi(phi), ref.chi0(phi, om), st.lam(), st.lam0()
+        gam, gam0 = lam / mp.sqrt(th), lam0 / mp.sqrt(th)
+        zeta = c * model.zeta(a2, al)
+        dzeta = c * mp.diff(lambda v: model.zeta(v, al), a2)
+        nu1 = model.nu1(mu, t0, al0, a2, c0, sbar)
+        M0, beta = mu / (1 + mu), mu / t0
+        ps, xi = ref.pstar(phi, al), ref._xi(phi, al)
+        phi_dmu0 = ref.phi_deriv(lambda p: ref.mu0_over_T(p, om), phi)
+        shift = 2 * gam / th + zeta / 2 + dzeta * th * h[1]
+        DT = ref._x1(t0 + th * h[2], mu, ps, om, M0, c0, phi, al0) / (nu1 + gam0 - shift)
+        Phi = (zeta * (1 + ref.phi_deriv(lambda p: mp.log(ref.chi(p)), phi)) + dzeta * g[0]
+               - 2 * gam * (1 / th - 1) * ref.phi_deriv(lambda p: mp.log(ref.R(p)), phi))
+        D = (ref._y1_sources(g[1], mu, xi, M0, al0, beta, phi_dmu0) + Phi * DT) / (nu1 + gam0)
+        lam_k, lam_g = ref._segregation(xi, ps, DT, t0 / (nu1 + gam0), D)
+        out = {"DT_1": DT, "D_1": D, "Lambda_1": lam_k, "Lambda_g_1": lam_g, "Delta_theta0": h[2],
+               "phi_Delta_phi0": g[1], "Phi": Phi, "theta_da2": th * h[1], "theta_da2_0": th * h[3],
+               "phi_da2": g[0], "phi_da2_0": g[2]}
+    return out
