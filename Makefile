@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian docs clean-venv
+.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport docs clean-venv
 
 all: generated
 
@@ -109,6 +109,10 @@ order-maps: generated
 # the non-Gaussian steady state (issue 17, step 1) against the DSMC campaign: docs/nongaussian.md
 nongaussian: $(STAMP)
 	$(PY) -m reports.nongaussian
+
+# D^T*[1], D*[1], Lambda on the Sonine state against the Gaussian one and the truncation: docs/nongaussian_transport.md (~40 s)
+nongaussian-transport: $(STAMP)
+	$(PY) -m reports.nongaussian_transport
 
 clean-venv:
 	rm -rf $(VENV)

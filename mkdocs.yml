@@ -65,6 +65,7 @@ nav:
       - DSMC relaxation: dsmc/relaxation.md
       - Non-Gaussian DSMC table: nongaussian.md
       - Third cumulants against the DSMC: nongaussian_a3.md
+      - D^T*, D*, Λ on the non-Gaussian state: nongaussian_transport.md
       - The grains' Sonine series to order K: host_cumulants.md
   - Using it:
       - Physical units: physical_units.md

@@ -107,6 +107,9 @@ def first_order(point: dict, model: Model, dps: int = 30) -> dict:
         E, V = mp.eig(J)
         k = max(range(4), key=lambda n: abs(V[0, n]) / mp.norm([V[i, n] for i in range(4)]))
         h = [V[i, k] / V[0, k] for i in range(4)]  # d(theta, a2, tau0, a2_0)/d theta
+        if max(abs(mp.im(v)) for v in h) > mp.mpf(10) ** (-dps) * max(abs(v) for v in h):
+            raise ValueError("the grains' temperature mode is not real here")  # mp.eig may rotate its phase
+        h = [mp.re(v) for v in h]
         P = [ref.phi_deriv(lambda p: rate(i, x, p), phi) for i in range(4)]
         A = mp.matrix(3, 3)
         for i in range(3):
