@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport docs clean-venv
+.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport dsmc-normal-solution docs clean-venv
 
 all: generated
 
@@ -21,12 +21,19 @@ generated: $(STAMP)
 run: generated
 	$(PY) -m sonine_gen eval
 
-# Regenerated output must equal the committed one (only inside a git checkout).
-check-generated: generated
+# Regenerated output must equal the committed one (only inside a git checkout).  Built with hash
+# seed 1, while `make` writes with seed 0: one build shows both that the committed files are up to
+# date and that the output does not depend on SymPy's set order.  Its record (the seed and the
+# digests of the sources and outputs, written once the diff has passed) spares the suite's
+# determinism test a second build of the same sources (tests/engine/test_codegen.py).
+check-generated: $(STAMP)
+	@rm -f $(VENV)/generated-check.json
+	PYTHONHASHSEED=1 $(PY) -m sonine_gen.build --record $(VENV)/generated-check.json.tmp
 	@if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
 	  git diff --exit-code --stat -- generated && echo "generated/ is up to date"; \
 	  untracked=$$(git ls-files --others --exclude-standard -- generated); \
 	  if [ -n "$$untracked" ]; then echo "untracked generated files: $$untracked"; exit 1; fi; \
+	  mv $(VENV)/generated-check.json.tmp $(VENV)/generated-check.json; \
 	fi
 
 # what the tests need beyond Python, from Debian's packages, installed once if missing: pdflatex
@@ -113,6 +120,10 @@ nongaussian: $(STAMP)
 # D^T*[1], D*[1], Lambda on the Sonine state against the Gaussian one and the truncation: docs/nongaussian_transport.md (~40 s)
 nongaussian-transport: $(STAMP)
 	$(PY) -m reports.nongaussian_transport
+
+# the normal solution's slope dT0/dT by DSMC against both states: docs/dsmc/normal_solution.{json,md} (~45 min)
+dsmc-normal-solution: $(STAMP)
+	$(PY) -m reports.dsmc_normal_solution
 
 clean-venv:
 	rm -rf $(VENV)

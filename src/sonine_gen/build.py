@@ -3,8 +3,10 @@
 Run by `make` (``python -m sonine_gen.build``).  The driver that joins the two sides: it
 imports the physics (``derivations``) and the engine's printers, nothing else.  Output is
 byte-for-byte reproducible: SymPy iterates sets in hash order, so the script re-executes
-itself with PYTHONHASHSEED=0 unless a seed is set explicitly (the determinism test builds
-with seed 1 and compares with the committed files); files are written atomically and only when their content changes.
+itself with PYTHONHASHSEED=0 unless a seed is set explicitly (`make test` builds with seed 1
+and diffs against the committed files, which `make` writes with seed 0; the determinism test
+builds with seed 1 itself unless that check left its ``--record`` for these very sources and
+outputs); files are written atomically and only when their content changes.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 import os
 import sys
 
-if "PYTHONHASHSEED" not in os.environ:  # deterministic set iteration inside SymPy
+if __name__ == "__main__" and "PYTHONHASHSEED" not in os.environ:  # deterministic set iteration inside SymPy
     os.environ["PYTHONHASHSEED"] = "0"
     os.execv(sys.executable, [sys.executable, "-m", "sonine_gen.build", *sys.argv[1:]])
 
@@ -41,12 +43,38 @@ def write(path: Path, text: str) -> bool:
     return True
 
 
+def _digest(paths, base: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for p in sorted(paths):
+        h.update(str(p.relative_to(base)).encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def inputs_digest() -> str:
+    """sha256 of what a build reads: derivations/ and the package's sources (not its generated
+    modules), with the SymPy and Python versions (which the headers and the printing depend on)."""
+    src = [p for p in (ROOT / "derivations").rglob("*.py")]
+    src += [p for p in (ROOT / "src" / "sonine_gen").rglob("*.py") if "generated" not in p.relative_to(ROOT).parts]
+    return f"{_digest(src, ROOT)}-sympy{sympy.__version__}-py{sys.version_info[0]}.{sys.version_info[1]}"
+
+
+def outputs_digest(out: Path) -> str:
+    """sha256 of the generated files in ``out`` (the .py, .tex and .c a build writes)."""
+    return _digest([p for p in out.iterdir() if p.suffix in (".py", ".tex", ".c")], out)
+
+
 def main(argv: list[str] | None = None) -> int:
     import argparse
+    import json
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "generated", help="output folder (default generated/)")
-    out = ap.parse_args(argv).out
+    ap.add_argument("--record", type=Path, help="write the hash seed and the input and output digests here "
+                    "(`make test`: the determinism test reads it instead of building again)")
+    args = ap.parse_args(argv)
+    out = args.out
     out.mkdir(parents=True, exist_ok=True)
     changed = [write(out / "__init__.py", INIT), write(out / "_runtime.py", numpy_module.runtime_module(PRODUCER))]
     from concurrent.futures import ProcessPoolExecutor
@@ -76,6 +104,9 @@ def main(argv: list[str] | None = None) -> int:
     head = numpy_module.HEADER.format(producer=PRODUCER, scene="all scenes", sympy_version=sympy.__version__)
     changed.append(write(out / "formulas.tex", latex_sheet.document(sh, [j[0] for j in scenes.SCENES], head)))
     print(f"{out}: {sum(changed)} file(s) rewritten, {len(changed) - sum(changed)} unchanged")
+    if args.record:
+        args.record.write_text(json.dumps({"hashseed": os.environ["PYTHONHASHSEED"], "inputs": inputs_digest(),
+                                           "outputs": outputs_digest(out)}))
     return 0
 
 

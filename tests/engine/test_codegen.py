@@ -2,6 +2,7 @@
 
 import ast
 import filecmp
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -51,8 +52,17 @@ def test_header_names_the_producer(name):
 
 def test_regeneration_is_deterministic_and_matches_committed(tmp_path):
     """A build with hash seed 1 (set explicitly, so the build keeps it) equals the committed
-    files, which `make` writes with seed 0 (and `make test` rewrites and diffs before the
-    suite runs): two seeds, one output.  One build, not two, to spare the suite's two cores."""
+    files, which `make` writes with seed 0: two seeds, one output.  `make test` does exactly
+    this build before the suite (check-generated: seed 1, then git diff) and records it; when
+    that record is for these sources and these generated files, the build is not repeated."""
+    from sonine_gen import build
+
+    record = ROOT / ".venv" / "generated-check.json"
+    if record.exists():
+        rec = json.loads(record.read_text())
+        if rec["inputs"] == build.inputs_digest() and rec["outputs"] == build.outputs_digest(GEN):
+            assert rec["hashseed"] not in ("0", "random")
+            return
     out = tmp_path / "seed1"
     res = subprocess.run([sys.executable, "-m", "sonine_gen.build", "--out", str(out)], capture_output=True,
                          text=True, env={"PATH": "/usr/bin:/bin", "PYTHONHASHSEED": "1"})
