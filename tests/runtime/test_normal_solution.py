@@ -108,11 +108,13 @@ def test_transport_keys_and_first_order_d0():
     np.testing.assert_allclose(out["Lambda_g_1"], lam_g, rtol=1e-13, atol=0)
 
 
-def _balances():
-    """The derived time-dependent balances as numpy functions of (theta, a2, tau0, a2_0)."""
+def _balances(params):
+    """The derived time-dependent balances as float functions of (theta, a2, tau0, a2_0) at the
+    parameters ``params`` (numbers put in first: a far smaller tree to print)."""
     model = ng.steady_residuals(3)
-    args = tuple(model["unknowns"]) + tuple(model["params"])
-    return [sp.lambdify(args, model["rates"][k], "numpy") for k in ("theta", "a2", "tau0", "a2_0")]
+    sub = {s: sp.Float(v, 30) for s, v in zip(model["params"], params)}
+    return [sp.lambdify(model["unknowns"], model["rates"][k].xreplace(sub), "math", cse=True)
+            for k in ("theta", "a2", "tau0", "a2_0")]
 
 
 def test_the_balances_relax_along_the_normal_solution():
@@ -127,11 +129,11 @@ def test_the_balances_relax_along_the_normal_solution():
     g = parts["gaussian"]
     p = (0.5, 1.0, 1.0, g["gamma"][0] * np.sqrt(g["theta"][0]), g["gamma0"][0] * np.sqrt(g["theta"][0]),
          g["chi"][0], g["chi0"][0], 1.0)
-    f = _balances()
+    f = _balances(p)
     x0 = np.array([st[k][0] for k in ("theta", "a2", "tau0", "a2_0")])
 
     def rhs(x):
-        return np.array([float(fi(*x, *p)) for fi in f])
+        return np.array([float(fi(*x)) for fi in f])
 
     x, h = x0 + np.array([2e-3, 0, 0, 0]), 0.04 / abs(der["rate_T"][0])  # h x fastest rate 0.4: RK4 is stable
     for _ in range(200):  # 8 relaxation times of theta
