@@ -108,6 +108,20 @@ def test_transport_keys_and_first_order_d0():
     np.testing.assert_allclose(out["Lambda_g_1"], lam_g, rtol=1e-13, atol=0)
 
 
+def test_finite_on_the_whole_box():
+    """Finite everywhere on the admitted box (20000 random points, as the state's own test),
+    poles included: near them (the temperature rate equal to one of the tracer's) the
+    derivatives are large, as d4 is at C = A, but no point is exactly on one."""
+    rng = np.random.default_rng(43)
+    n = 20000
+    pts = dict(mu=10 ** rng.uniform(-4, 4, n), omega=10 ** rng.uniform(-1, 1, n), alpha=rng.uniform(1e-3, 1, n),
+               alpha0=rng.uniform(1e-3, 1, n), phi=rng.uniform(1e-3, 0.59, n), tex=10 ** rng.uniform(-4, 4, n))
+    out = normal_solution.first_order(**pts)
+    for k, v in out.items():
+        assert np.all(np.isfinite(v)), k
+    assert np.all(out["rate_T"] < 0) and np.all(np.abs(out["theta_da2"]) < 0.5)
+
+
 def _balances(params):
     """The derived time-dependent balances as float functions of (theta, a2, tau0, a2_0) at the
     parameters ``params`` (numbers put in first: a far smaller tree to print)."""

@@ -137,6 +137,21 @@ def test_relaxation_rate_of_theta_elastic():
         relaxation.measure_rate(p, mode="x")
 
 
+def test_normal_solution_slope_of_a_tracer_equal_to_the_grains():
+    """A tracer equal to the grains (elastic) is a grain: along theta's relaxation T0 = T once its
+    own transient has decayed, so ``measure_slope`` (dT0/dT after kicks of the grains) is 1 for
+    any kick.  A small run (0.988 +- 0.018 with this seed) within 4 sigma; the Sonine against the
+    Gaussian slope is `make dsmc-normal-solution` (docs/dsmc/normal_solution.md)."""
+    p = dsmc.Params(1.0, 1.0, 1.0, 1.0, 0.2, 100.0)  # a weak bath: theta relaxes at 1.2 nu, the tracer at 6.8
+    r = relaxation.measure_slope(p, dsmc.Config(n_grains=500, n_tracers=2000, seed=4), factor=2.0,
+                                 window=(1.0, 3.0), duration=4.0, cycles=6, progress=False)
+    assert 0 < r["slope_err"] < 0.1
+    assert abs(r["slope"] - 1) < 4 * r["slope_err"], r["slope"]
+    for kw, match in ((dict(factor=1.0), "factor"), (dict(cycles=5), "cycles"), (dict(window=(2.0, 9.0)), "window")):
+        with pytest.raises(ValueError, match=match):
+            relaxation.measure_slope(p, **kw)
+
+
 def test_batch_stats_tells_independent_from_correlated_blocks():
     """Batch means of iid block values stay flat with the grouping and their lag-1 correlation is
     ~0; for an AR(1) series with coefficient 0.8 the grouped error grows (towards
