@@ -63,6 +63,7 @@ nav:
       - DSMC: dsmc.md
       - DSMC campaign: dsmc/campaign.md
       - DSMC relaxation: dsmc/relaxation.md
+      - DSMC of the normal solution: dsmc/normal_solution.md
       - Non-Gaussian DSMC table: nongaussian.md
       - Third cumulants against the DSMC: nongaussian_a3.md
       - D^T*, D*, Λ on the non-Gaussian state: nongaussian_transport.md
