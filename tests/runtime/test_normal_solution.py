@@ -119,7 +119,26 @@ def test_finite_on_the_whole_box():
     out = normal_solution.first_order(**pts)
     for k, v in out.items():
         assert np.all(np.isfinite(v)), k
-    assert np.all(out["rate_T"] < 0) and np.all(np.abs(out["theta_da2"]) < 0.5)
+    assert np.all(out["rate_T"] < 0) and np.all(np.abs(out["theta_da2"]) < 0.5) and np.all(out["relax_ratio"] > 0)
+
+
+def test_relax_ratio_marks_the_sonine_pole():
+    """Delta_theta0 of the Sonine state has its pole where its relax_ratio crosses 1 (a tracer mode
+    as slow as the temperature mode), at T_ex* = 9.98 on this line, not at the Gaussian's 9.84;
+    ``resonance.validity`` reads it as it reads the Gaussian C/A."""
+    from sonine_gen.runtime import resonance
+
+    tex = np.geomspace(5.0, 20.0, 400)
+    kw = dict(mu=2.0, omega=1.0, alpha=0.9, alpha0=0.9, phi=0.1, tex=tex, order=1)
+    son, gau = sonine_gen.evaluate(**kw, reference_state="sonine"), sonine_gen.evaluate(**kw)
+    flip = np.flatnonzero(np.diff(np.sign(son["Delta_theta0"])) != 0)
+    jump = flip[np.argmax(np.abs(son["Delta_theta0"][flip]))]  # the sign change through infinity
+    cross = np.flatnonzero(np.diff(np.sign(son["relax_ratio"] - 1)) != 0)
+    assert cross.size == 1 and abs(int(cross[0]) - int(jump)) <= 1
+    gauss_cross = np.flatnonzero(np.diff(np.sign(gau["relax_ratio"] - 1)) != 0)
+    assert gauss_cross.size == 1 and tex[gauss_cross[0]] < 0.99 * tex[cross[0]]
+    v = resonance.validity(son)
+    assert v["near_resonance"][cross[0]] and not v["near_resonance"][0]
 
 
 def _balances(params):

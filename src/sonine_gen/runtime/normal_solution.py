@@ -45,6 +45,10 @@ NEW_KEYS = {
     "phi_da2_0": "phi da2_0/dphi at fixed theta along the normal solution",
     "rate_T": "the normal solution's relaxation rate per nu (the grains' temperature eigenvalue of the "
               "four-equation state; the Gaussian relax_A)",
+    "relax_ratio": "the slowest other mode of the four-equation state (the grains' cumulant, the tracer's "
+                   "temperature and cumulant; real parts) over rate_T: D^T*, D*, Lambda have a pole where a "
+                   "tracer mode's is 1, and below 1 the normal solution is not the slow manifold (the Gaussian "
+                   "C/A; docs/resonance.md)",
 }
 TRANSPORT_KEYS = ("DT_1", "D_1", "Lambda_1", "Lambda_g_1", "detT_1")
 KEYS = TRANSPORT_KEYS + ("Delta_theta0", "phi_Delta_phi0", "Phi") + tuple(NEW_KEYS)
@@ -126,8 +130,13 @@ def derivatives(st: dict, parts: dict) -> dict:
     rhs = w * p[:, :1] - p[:, 2:] - (B[:, :, 1] - w * H[:, 0, 1][:, None]) * g_a[:, None]
     g_t = _solve2(T, rhs)  # phi d(tau0, a2_0)/d phi
     th = st["theta"]
+    # the other modes: the grains' cumulant and the tracer's two (complex pairs: their real part)
+    half_t, mean_t = 0.5 * (T[:, 0, 0] - T[:, 1, 1]), 0.5 * (T[:, 0, 0] + T[:, 1, 1])
+    disc_t = half_t**2 + T[:, 0, 1] * T[:, 1, 0]
+    spread = np.sqrt(np.maximum(disc_t, 0.0))
+    others = np.stack([H[:, 1, 1] + half - root, mean_t + spread, mean_t - spread], axis=-1)
     return {"Delta_theta0": w[:, 0], "theta_da2": th * s, "theta_da2_0": th * w[:, 1], "phi_Delta_phi0": g_t[:, 0],
-            "phi_da2": g_a, "phi_da2_0": g_t[:, 1], "rate_T": rate}
+            "phi_da2": g_a, "phi_da2_0": g_t[:, 1], "rate_T": rate, "relax_ratio": np.min(others / rate[:, None], axis=-1)}
 
 
 def first_order(mu, omega, alpha, alpha0, phi, tex) -> dict[str, np.ndarray]:
