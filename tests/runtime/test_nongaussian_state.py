@@ -25,6 +25,8 @@ from sonine_gen.generated import nongaussian_d3
 from sonine_gen.runtime import nongaussian
 from sonine_gen.runtime.sweep import sample_box
 
+from _boxes import admitted_box
+
 
 
 KEYS = ("theta", "tau0", "a2", "a2_0", "nu1", "D0_1")
@@ -104,10 +106,7 @@ def test_first_order_d0_of_the_kernel_is_the_closed_form():
 
 
 def test_the_sonine_state_is_finite_on_the_whole_box():
-    rng = np.random.default_rng(34)
-    n = 20000
-    pts = dict(mu=10 ** rng.uniform(-4, 4, n), omega=10 ** rng.uniform(-1, 1, n), alpha=rng.uniform(1e-3, 1, n),
-               alpha0=rng.uniform(1e-3, 1, n), phi=rng.uniform(1e-3, 0.59, n), tex=10 ** rng.uniform(-4, 4, n))
+    pts = admitted_box(20000, seed=34)
     st = nongaussian.state(**pts)
     for k, v in st.items():
         assert np.all(np.isfinite(v)), k

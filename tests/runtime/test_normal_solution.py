@@ -30,6 +30,8 @@ from sonine_gen.generated import nongaussian_d3, state_d3
 from sonine_gen.runtime import nongaussian, normal_solution
 from sonine_gen.runtime.sweep import sample_box
 
+from _boxes import admitted_box
+
 CORNERS = [
     dict(mu=1e-4, omega=1.0, alpha=0.7, alpha0=0.3, phi=0.3, tex=1.0),
     dict(mu=1e4, omega=3.0, alpha=0.7, alpha0=0.9, phi=0.1, tex=0.1),
@@ -112,10 +114,7 @@ def test_finite_on_the_whole_box():
     """Finite everywhere on the admitted box (20000 random points, as the state's own test),
     poles included: near them (the temperature rate equal to one of the tracer's) the
     derivatives are large, as d4 is at C = A, but no point is exactly on one."""
-    rng = np.random.default_rng(43)
-    n = 20000
-    pts = dict(mu=10 ** rng.uniform(-4, 4, n), omega=10 ** rng.uniform(-1, 1, n), alpha=rng.uniform(1e-3, 1, n),
-               alpha0=rng.uniform(1e-3, 1, n), phi=rng.uniform(1e-3, 0.59, n), tex=10 ** rng.uniform(-4, 4, n))
+    pts = admitted_box(20000, seed=43)
     out = normal_solution.first_order(**pts)
     for k, v in out.items():
         assert np.all(np.isfinite(v)), k

@@ -68,10 +68,11 @@ def _rates(st: dict, parts: dict) -> dict:
             "Ea": cs * c["a20eq_a2"], "Eb": cs * c["a20eq_a20"]}
 
 
-def jacobian(st: dict, parts: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def jacobian(st: dict, parts: dict, r: dict | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(H, B, T): the grains' block d(theta, a2), the coupling d(tau0, a2_0)/d(theta, a2) and the
-    tracer's block d(tau0, a2_0) of J at the steady state, each (points, 2, 2) (module docstring)."""
-    r = _rates(st, parts)
+    tracer's block d(tau0, a2_0) of J at the steady state, each (points, 2, 2) (module docstring;
+    ``r``: the :func:`_rates`, if already formed)."""
+    r = _rates(st, parts) if r is None else r
     th, t0, a2, b0, g, g0 = (st[k] for k in ("theta", "tau0", "a2", "a2_0", "gamma", "gamma0"))
     H = np.empty(th.shape + (2, 2))
     H[:, 0, 0] = g * (1.0 - 3.0 / th)  # theta d Omega/d theta (Omega = 0): the Gaussian relax_A
@@ -91,10 +92,10 @@ def jacobian(st: dict, parts: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return H, B, T
 
 
-def _phi_rates(st: dict, parts: dict) -> np.ndarray:
+def _phi_rates(st: dict, parts: dict, r: dict) -> np.ndarray:
     """phi d/dphi of the four balances at fixed (theta, a2, tau0, a2_0), (points, 4): phi enters
     through lambda, lambda0, chi and chi0 (their phi dln/dphi from ``state_d3``)."""
-    r, gs = _rates(st, parts), parts["gaussian"]
+    gs = parts["gaussian"]
     th, t0, a2, b0, g, g0 = (st[k] for k in ("theta", "tau0", "a2", "a2_0", "gamma", "gamma0"))
     L, L0, Lc, Lc0 = gs["phi_dlnlam"], gs["phi_dlnlam0"], gs["phi_dlnchi"], gs["phi_dlnchi0"]
     p_th = th * (2.0 * g * (1.0 / th - 1.0) * L - st["zeta"] * Lc)
@@ -114,7 +115,8 @@ def _solve2(A, b):
 def derivatives(st: dict, parts: dict) -> dict:
     """The normal solution's tangent at the steady state (1-d arrays): Delta_theta0,
     phi_Delta_phi0 and :data:`NEW_KEYS`."""
-    H, B, T = jacobian(st, parts)
+    r = _rates(st, parts)
+    H, B, T = jacobian(st, parts, r)
     half = 0.5 * (H[:, 0, 0] - H[:, 1, 1])
     disc = half**2 + H[:, 0, 1] * H[:, 1, 0]
     if np.any(disc < 0):
@@ -125,7 +127,7 @@ def derivatives(st: dict, parts: dict) -> dict:
     s = H[:, 1, 0] / (half + root)  # da2/dtheta = H10/(rate - H11)
     shifted = T - rate[:, None, None] * np.eye(2)
     w = _solve2(shifted, -(B[:, :, 0] + B[:, :, 1] * s[:, None]))  # d(tau0, a2_0)/d theta
-    p = _phi_rates(st, parts)
+    p = _phi_rates(st, parts, r)
     g_a = (s * p[:, 0] - p[:, 1]) / (H[:, 1, 1] - s * H[:, 0, 1])  # phi da2/dphi
     rhs = w * p[:, :1] - p[:, 2:] - (B[:, :, 1] - w * H[:, 0, 1][:, None]) * g_a[:, None]
     g_t = _solve2(T, rhs)  # phi d(tau0, a2_0)/d phi
@@ -154,10 +156,11 @@ def transport(st: dict, parts: dict) -> dict[str, np.ndarray]:
     tau0, gamma0*, nu1*(a2), Delta_theta0, phi Delta_phi0, shift and Phi (module docstring);
     exact to first order in the cumulants."""
     der = derivatives(st, parts)
-    gs, r = parts["gaussian"], _rates(st, parts)
+    gs = parts["gaussian"]
+    za = gs["chi"] * parts["host"]["zeta_a2"]  # chi dzeta*/da2
     # the shift's zeta*/2 is T dzeta*/dT at fixed n: zeta*/2 + chi dzeta*/da2 theta da2/dtheta
-    zeta_T = st["zeta"] + 2.0 * r["za"] * der["theta_da2"]
-    Phi = st["zeta"] * (1.0 + gs["phi_dlnchi"] - gs["phi_dlnR"]) + r["za"] * der["phi_da2"]
+    zeta_T = st["zeta"] + 2.0 * za * der["theta_da2"]
+    Phi = st["zeta"] * (1.0 + gs["phi_dlnchi"] - gs["phi_dlnR"]) + za * der["phi_da2"]
     mu_, tau0 = parts["mu"], st["tau0"]
     mom = _orders.moments(_tables, ("J", "KT", "K1"), 1, mu_, tau0, parts["alpha0"])
     mom["J"] = mom["J"] + st["a2"][:, None, None] * _orders.moments(_a2_tables, ("Ja2",), 1, mu_, tau0,
