@@ -53,8 +53,8 @@ def _flag(res, i) -> str:
     out = []
     if res["sonine"]["detT_1"][i] <= 0 or res["high"]["detT_1"][i] <= 0:
         out.append("detT ≤ 0")
-    if abs(res["relax_ratio"][i] - 1) < 0.2:
-        out.append("near d4's pole")
+    if min(abs(res["relax_ratio"][i] - 1), abs(res["sonine"]["relax_ratio"][i] - 1)) < 0.2:
+        out.append("near a pole")  # of either state: the Gaussian C/A or the Sonine relax_ratio
     return ", ".join(out)
 
 
@@ -76,7 +76,8 @@ def rows(pts: dict, res: dict) -> list[str]:
 def summary(pts: dict, res: dict) -> list[str]:
     """Medians of |shift| by quantity over the trusted points (detT > 0, off the pole)."""
     ok = np.array([_flag(res, i) == "" for i in range(len(pts["mu"]))])
-    out = [f"Over the {ok.sum()} of {ok.size} points with detT_1 > 0 and off d4's pole (|C/A − 1| ≥ 0.2):", ""]
+    out = [f"Over the {ok.sum()} of {ok.size} points with detT_1 > 0 and off the poles (|relax_ratio − 1| ≥ 0.2 on "
+           "both states):", ""]
     for k in ("DT_1", "D_1"):
         a, b = np.abs(res["state"][k][ok]), np.abs(res["truncation"][k][ok])
         out.append(f"* {k}: state shift median {np.median(a):.2%} (max {a.max():.2%}), truncation (order {HIGH} "
@@ -108,8 +109,9 @@ def main() -> None:
              "", "G: the paper's Gaussian state, S: the Sonine state (`reference_state=\"sonine\"`), both at the "
              f"first Sonine order, φ = 0.2. In brackets the relative shift S/G − 1 (the state) and the Gaussian "
              f"order {HIGH} over order 1 (the truncation). Flags: `detT ≤ 0` where the first-order D^T* rate is not "
-             "positive (D^T* in doubt, README), `near d4's pole` where the tracer's and the grains' relaxation "
-             "rates are within 20 % (D^T*, D* diverge there on either state, at slightly different places).", "",
+             "positive (D^T* in doubt, README), `near a pole` where the tracer's and the grains' relaxation "
+             "rates are within 20 % on either state (`relax_ratio`: D^T*, D* diverge there, at slightly different "
+             "places on the two).", "",
              *summary(pts, res), "", reference_check(pts, res), "", *rows(pts, res), "",
              "## Elastic collisions", "",
              "a2 = a2,0 = 0 exactly here, yet Δθ0 moves: away from the steady state the tracer's temperature "
