@@ -25,18 +25,12 @@ from sonine_gen.generated import nongaussian_d3
 from sonine_gen.runtime import nongaussian
 from sonine_gen.runtime.sweep import sample_box
 
-from _boxes import admitted_box
+from _boxes import CORNERS as SHARED, admitted_box
 
 
 
 KEYS = ("theta", "tau0", "a2", "a2_0", "nu1", "D0_1")
-CORNERS = [
-    dict(mu=1e-4, omega=1.0, alpha=0.7, alpha0=0.3, phi=0.3, tex=1.0),
-    dict(mu=1e4, omega=3.0, alpha=0.7, alpha0=0.9, phi=0.1, tex=0.1),
-    dict(mu=2.0, omega=1.0, alpha=1 - 1e-12, alpha0=1 - 1e-12, phi=0.2, tex=5.0),
-    dict(mu=1.0, omega=1.0, alpha=0.6, alpha0=0.6, phi=0.2, tex=5.0),
-    dict(mu=0.5, omega=0.5, alpha=0.5, alpha0=0.5, phi=0.05, tex=100.0),
-]
+CORNERS = SHARED[:3] + [dict(mu=1.0, omega=1.0, alpha=0.6, alpha0=0.6, phi=0.2, tex=5.0)] + SHARED[3:]
 
 
 def _points():

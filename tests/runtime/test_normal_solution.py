@@ -30,16 +30,10 @@ from sonine_gen.generated import nongaussian_d3, state_d3
 from sonine_gen.runtime import nongaussian, normal_solution
 from sonine_gen.runtime.sweep import sample_box
 
-from _boxes import admitted_box
+from _boxes import CORNERS as SHARED, admitted_box
 
-CORNERS = [
-    dict(mu=1e-4, omega=1.0, alpha=0.7, alpha0=0.3, phi=0.3, tex=1.0),
-    dict(mu=1e4, omega=3.0, alpha=0.7, alpha0=0.9, phi=0.1, tex=0.1),
-    dict(mu=2.0, omega=1.0, alpha=1 - 1e-12, alpha0=1 - 1e-12, phi=0.2, tex=5.0),
-    dict(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.2, tex=100.0),
-    dict(mu=0.5, omega=0.5, alpha=0.5, alpha0=0.5, phi=0.05, tex=100.0),
-    dict(mu=2.3, omega=1.2, alpha=0.3, alpha0=0.9, phi=0.45, tex=1.5),
-]
+CORNERS = (SHARED[:3] + [dict(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.2, tex=100.0)] + SHARED[3:]
+           + [dict(mu=2.3, omega=1.2, alpha=0.3, alpha0=0.9, phi=0.45, tex=1.5)])
 
 
 def _flat(point):
