@@ -16,8 +16,9 @@ no tracer-tracer collisions, and a grain-tracer collision updates only the trace
 * Bath (Fokker-Planck, 2.1 and 2.14b): the exact Ornstein-Uhlenbeck update
   v -> e^(-gamma dt) v + sqrt(T_ex/m (1 - e^(-2 gamma dt))) xi, gamma = gamma_St R(phi)
   for grains, gamma0 = gamma_St (sigma0 m/sigma m0) R0 for tracers (2.7-2.22).
-* Splitting: Strang, bath(dt/2) collisions(dt) bath(dt/2); positions advance with the
-  trapezoidal mean of the velocities before and after the step.
+* Splitting: Strang, bath(dt/2) collisions(dt) bath(dt/2), and inside the collisions
+  grains(dt/2) tracers(dt) grains(dt/2), so that the whole step is symmetric (error O(dt^2));
+  positions advance with the trapezoidal mean of the velocities before and after the step.
 * The drift: grain-grain collisions conserve the grains' total momentum, so only the bath
   acts on their mean velocity V, an Ornstein-Uhlenbeck mode at T_ex (<V^2> = d T_ex/(N m))
   that the infinite system does not have.  Kept, it adds (1 - theta)/N to theta (the internal
@@ -110,6 +111,9 @@ class Config:
     # the grains' total momentum set to 0 after every step (module docstring: "The drift");
     # False is the dynamics of the records written before 2026-12-25
     remove_drift: bool = True
+    # grains' pairs split about the tracers' within the collision step (``Simulation._collide``);
+    # False is the grains-first step of the records written before 2026-12-25 (an O(dt) bias of T0)
+    symmetric_collisions: bool = True
 
     def __post_init__(self):
         for k in ("n_grains", "n_tracers", "n_blocks", "sample_every"):
@@ -162,9 +166,24 @@ class Simulation:
         return s / np.linalg.norm(s, axis=1, keepdims=True)
 
     def _collide(self, h):
+        """Collisions over h.  The tracers' rates depend on the grains, which cool while they
+        collide, so the grains' pairs are split symmetrically about the tracers' (grains h/2,
+        tracers h, grains h/2): the step is then symmetric like the Strang step around it, and
+        its error O(h^2).  Grains first over h (``Config.symmetric_collisions`` False, the
+        records before 2026-12-25) shows the tracers a host cooler by zeta h/2 than the step's
+        mean: an O(h) bias of T0 (docs/non_gaussian_state.md, step 7)."""
+        if self.c.symmetric_collisions:
+            self._grain_pairs(h / 2)
+            self._tracer_pairs(h)
+            self._grain_pairs(h / 2)
+        else:
+            vmax = np.sqrt((self.v**2).sum(1).max())
+            self._grain_pairs(h, vmax)
+            self._tracer_pairs(h, vmax)
+
+    def _grain_pairs(self, h, vmax=None):
         k, c = self.k, self.c
-        vmax = np.sqrt((self.v**2).sum(1).max())
-        # grain-grain
+        vmax = np.sqrt((self.v**2).sum(1).max()) if vmax is None else vmax
         gmax = 2 * vmax
         expect = (c.n_grains - 1) / 2 * k["n"] * k["chi"] * 4 * math.pi * gmax * h + self.carry[0]
         m = int(expect)
@@ -175,7 +194,11 @@ class Simulation:
             s = self._unit_vectors(m)
             u = self.rng.random(m)
             self.n_coll[0] += self._apply(i, j, s, u, gmax, grains=True)
-        # tracer-grain (only the tracer changes)
+
+    def _tracer_pairs(self, h, vmax=None):
+        """Tracer-grain candidates (only the tracer changes)."""
+        k, c = self.k, self.c
+        vmax = np.sqrt((self.v**2).sum(1).max()) if vmax is None else vmax
         v0max = np.sqrt((self.v0**2).sum(1).max())
         gmax0 = vmax + v0max
         expect = c.n_tracers * k["n"] * k["chi0"] * 4 * math.pi * k["sbar"] ** 2 * gmax0 * h + self.carry[1]
@@ -386,7 +409,8 @@ def summarize(params: Params, config: Config, blocks: list[dict], wall: float = 
     """Mean and standard error over blocks of every measured quantity, with the run's
     parameters and the code version."""
     out = {**asdict(params), "N": config.n_grains, "N0": config.n_tracers, "dt_tau_c": config.dt,
-           "seed": config.seed, "remove_drift": config.remove_drift, "n_blocks": len(blocks), "wall_s": round(wall, 2), "code_version": code_version()}
+           "seed": config.seed, "remove_drift": config.remove_drift,
+           "symmetric_collisions": config.symmetric_collisions, "n_blocks": len(blocks), "wall_s": round(wall, 2), "code_version": code_version()}
     out.update(extra or {})
     for k in blocks[0]:
         x = np.array([b[k] for b in blocks])
