@@ -312,6 +312,8 @@ class Simulation:
         slope = ((dr**2).sum(1).mean() - (dr_half**2).sum(1).mean()) / (dur - half * self.h)
         nu = avg["nu"]
         k = self.k
+        nu_g0 = (self.n_coll[1] - n_start[1]) / (c.n_tracers * dur)
+        nu_g0_enskog = k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * avg["g0"]
         return {
             "theta": avg["T_int"], "tau0": avg["T0"] / T,
             "a2": D / (D + 2) * avg["v4"] - 1, "a2_0": D / (D + 2) * avg["v04"] - 1,
@@ -320,8 +322,9 @@ class Simulation:
             "D_self_grains": nu * slope / (2 * D * T),  # reduced like D0* with m0 -> m
             "nu_gg": 2 * (self.n_coll[0] - n_start[0]) / (c.n_grains * dur),
             "nu_gg_enskog": k["n"] * k["chi"] * math.pi * avg["g"],
-            "nu_g0": (self.n_coll[1] - n_start[1]) / (c.n_tracers * dur),
-            "nu_g0_enskog": k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * avg["g0"],
+            "nu_g0": nu_g0, "nu_g0_enskog": nu_g0_enskog,
+            # per block, so that the host's temperature, which moves both, cancels in the error
+            "nu_g0_excess": nu_g0 / nu_g0_enskog - 1,
         }
 
     # --------------------------------------------------------------- checkpoints
@@ -335,6 +338,13 @@ class Simulation:
         s = st["scalars"]
         self.t, self.carry, self.n_coll = float(s[0]), [float(s[1]), float(s[2])], [int(s[3]), int(s[4])]
         self.rng.bit_generator.state = json.loads(bytes(st["rng"]).decode())
+
+
+def step_nu(params: Params, dt: float) -> float:
+    """The time step h = dt tau_c in units of 1/nu(T_ex), nu = n sigma^2 sqrt(2 T/m) (4.10): the
+    theory's clock, for the O(h) bias of the grains-first records (``nongaussian_mp.solve``)."""
+    k = params.rates()
+    return dt * k["tau_c"] * k["n"] * math.sqrt(2.0)
 
 
 def relaxation_rate(params: Params) -> float:
