@@ -18,6 +18,7 @@ import math
 from functools import lru_cache
 from pathlib import Path
 
+from sonine_gen.simulation import dsmc
 from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import nongaussian_mp
 from sonine_gen.validation.dsmc_stats import chi2n_null, p_above, same_state
@@ -37,11 +38,12 @@ def _model() -> nongaussian_mp.Model:
     return nongaussian_mp.compile_model(nongaussian.steady_residuals(3))
 
 
-def reference(point: dict, n_grains: int | None = None) -> dict:
+def reference(point: dict, n_grains: int | None = None, grains_first_step: float | None = None) -> dict:
     """The 30-digit reference (``validation.nongaussian_mp``) given the derived equations; the
-    tests use it too.  ``n_grains``: the tracer's quantities as a DSMC of that many grains
-    measures them (``nongaussian_mp.solve``)."""
-    return nongaussian_mp.solve(point, _model(), n_grains=n_grains)
+    tests use it too.  ``n_grains``, ``grains_first_step``: the tracer's quantities as a DSMC of
+    that many grains, with that step if its grains collided first, measures them
+    (``nongaussian_mp.solve``)."""
+    return nongaussian_mp.solve(point, _model(), n_grains=n_grains, grains_first_step=grains_first_step)
 
 
 def first_order_reference(point: dict) -> dict:
@@ -56,9 +58,19 @@ def host_n(record: dict) -> int | None:
     return record["N"] if record.get("remove_drift") else None
 
 
+def grains_first_step(record: dict) -> float | None:
+    """h nu(T_ex) of a DSMC ``record`` made with the grains-first collision step (every record
+    before 2026-12-25, which has no ``symmetric_collisions`` key), else None."""
+    if record.get("symmetric_collisions", False):
+        return None
+    point = dsmc.Params(**{k: record[k] for k in STATE["point"]})
+    return dsmc.step_nu(point, record.get("dt_tau_c", record.get("dt")))
+
+
 def simulated(record: dict) -> dict:
-    """The theory as the DSMC ``record`` measures it: ``reference`` at its point and grain number."""
-    return reference(record, host_n(record))
+    """The theory as the DSMC ``record`` measures it: ``reference`` at its point, grain number
+    and, for the grains-first records, time step."""
+    return reference(record, host_n(record), grains_first_step(record))
 
 
 def d0_theory(p: dict) -> dict:
@@ -98,16 +110,18 @@ def d0_rows(points) -> tuple[list[str], dict]:
 
 def rerun_rows(strong: list[dict], reruns: list[dict]) -> list[str]:
     """tau0 and D0* at the points ``reruns`` (d0_check) repeats: every run, strong.json's first,
-    with its time step and block length, against the Sonine state of the simulated system (S[8]
-    for D0*).  d0_check's automatic blocks followed the rule of rates at T_ex (before 2026-12-25)."""
-    rows = ["| μ | α | T_ex* | run | dt/τ_c | block/τ_c | τ0 | z | D0* | z S[8] |", "|---|" + "---|" * 9]
+    with its time step and block length, against the Sonine state of its simulated system (S[8]
+    for D0*; the grains-first step's host for the records made with it).  d0_check's automatic
+    blocks followed the rule of rates at T_ex (before 2026-12-25)."""
+    rows = ["| μ | α | T_ex* | run | dt/τ_c | collision step | block/τ_c | τ0 | z | D0* | z S[8] |",
+            "|---|" + "---|" * 10]
     for key in dict.fromkeys(tuple(r[k] for k in STATE["point"]) for r in reruns):
-        runs = [r for r in strong + reruns if tuple(r[k] for k in STATE["point"]) == key]
-        t0, d8 = float(simulated(runs[0])["sonine"]["tau0"]), d0_theory(runs[0])["S[8]"]
-        for r in runs:
+        for r in [r for r in strong + reruns if tuple(r[k] for k in STATE["point"]) == key]:
+            t0, d8 = float(simulated(r)["sonine"]["tau0"]), d0_theory(r)["S[8]"]
             block = r.get("block_length_tau_c") or r.get("block")
             rows.append(f"| {r['mu']:g} | {r['alpha']:g} | {r['tex']:g} | {'strong' if r in strong else 'd0_check'} "
                         f"seed {r['seed']} | {r.get('dt', r.get('dt_tau_c')):g} | "
+                        f"{'symmetric' if r.get('symmetric_collisions') else 'grains first'} | "
                         f"{f'{block:.1f}' if block else 'T_ex rule'} | {r['tau0']:.5f} ± {r['tau0_err']:.5f} | "
                         f"{(r['tau0'] - t0) / r['tau0_err']:+.1f} | {r['D0']:.5f} ± {r['D0_err']:.5f} | "
                         f"{(r['D0'] - d8) / r['D0_err']:+.1f} |")
@@ -275,6 +289,14 @@ STATE = {"point": ("mu", "omega", "alpha", "alpha0", "phi", "tex"), "grains": ("
 SAME_STATE = {"theta": "grains", "a2": "grains", "tau0": "point", "a2_0": "point", "D0": "point"}
 
 
+def step_rows() -> list[str]:
+    """``reports.dsmc_step_check``'s table, if its records exist."""
+    from reports import dsmc_step_check
+
+    path = dsmc_step_check.OUT
+    return dsmc_step_check.rows(json.loads(path.read_text())) if path.exists() else ["(not run)"]
+
+
 def same_state_rows(sets: dict) -> list[str]:
     """A test of the block errors that needs no theory: per set of records (never mixing the
     drift kept and removed) and quantity, chi^2/dof of the runs of one state about their mean
@@ -305,8 +327,11 @@ def load_records(name: str) -> list[dict]:
 
 
 def same_state_sets(points: list[dict], strong: list[dict]) -> dict:
-    """The records for ``same_state_rows``: drift removed and drift kept (``*_drift.json``) apart."""
-    return {"campaign": points, "strong + d0_check": strong + load_records(D0_CHECK.name),
+    """The records for ``same_state_rows``, one dynamics per set: the symmetric step (the campaign),
+    the grains-first step with the drift removed (strong's first run and d0_check's reruns) and
+    with it kept (``*_drift.json``)."""
+    return {"campaign": points,
+            "strong_grains_first + d0_check": load_records("strong_grains_first.json") + load_records(D0_CHECK.name),
             "campaign_drift": load_records("campaign_drift.json"),
             "strong_drift + d0_check_drift": load_records("strong_drift.json") + load_records("d0_check_drift.json")}
 
@@ -329,7 +354,11 @@ def main() -> None:
         "errors. The tracer's columns (τ0, a2,0, D0*) are the theory of the simulated system: among N grains with",
         "their drift removed a tracer meets one grain at a time, whose ⟨v²⟩/d is (N − 1)/N of the T that θ measures,",
         "so τ0, a2,0 and D0* are the tracer's steady state in a host at θ(N − 1)/N (`nongaussian_mp.solve`,",
-        "`n_grains`; +3 to +4.4e-4 on τ0 at N = 2000).",
+        "`n_grains`; +3 to +4.4e-4 on τ0 at N = 2000). The campaign and the strong set were rerun on 2026-12-25 with",
+        "the symmetric collision step (`dsmc.Config.symmetric_collisions`); the records made before with the grains'",
+        "pairs first (`*_grains_first.json`, `d0_check.json`, the `*_drift.json`) are compared with the theory of that",
+        "step, whose tracers meet grains cooled by ζ dt/2 (`nongaussian_mp.solve`, `grains_first_step`; step 7 of",
+        "docs/non_gaussian_state.md).",
         "",
         "| " + " | ".join(head) + " |",
         "|" + "---|" * cols,
@@ -385,6 +414,18 @@ def main() -> None:
         "T_ex* = 100, 10–12 at T_ex* = 10); strong.json's are 20 of them (`dsmc.relaxation_rate`).",
         "",
         *rerun_rows(strong, load_records(D0_CHECK.name)),
+        "",
+        "## The collision step (`python -m reports.dsmc_step_check` → `docs/dsmc/step_check.json`)",
+        "",
+        "At μ = 8, α = α0 = 0.5, φ = 0.2, T_ex* = 100, both collision steps at four and eight times the records'",
+        "dt, against the Sonine state of each one's simulated system; ν_g0: the tracers' collision rate over its",
+        "Enskog value from ⟨|g|⟩ at the end of the step (predicted for the grains-first step: −ε w/2, w = 1/(1 + τ0/μ)).",
+        "",
+        *step_rows(),
+        "",
+        "The strong set as first run (grains first, `strong_grains_first.json`) against the theory of that step:",
+        "",
+        *_chi2_lines(table(load_records("strong_grains_first.json"))[1]),
         "",
         "![a2, a2,0 and the residuals](figures/nongaussian.png)",
         "",

@@ -45,7 +45,8 @@ def compile_model(model: dict) -> Model:
                  sp.lambdify((a2, alpha), model["zeta"], modules="mpmath"))
 
 
-def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None) -> dict:
+def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None,
+          grains_first_step: float | None = None) -> dict:
     """{"gaussian": {...}, "sonine": {...}} of theta, a2, tau0, a2_0 (mpf) at ``point`` (keys mu,
     omega, alpha, alpha0, phi, tex), and in both also nu1* (with a2) and D0_1 = tau0/(nu1* + gamma0*).
 
@@ -53,25 +54,38 @@ def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None)
     measures them (``simulation.dsmc``).  theta and a2 stay the infinite system's (the internal
     degrees of freedom obey its balance), but a tracer meets one grain at a time, whose <v^2>/d is
     (N - 1)/N of that T: tau0, a2_0 and D0_1 are the tracer's steady state in a host at
-    theta (N - 1)/N with the same bath, each against that host temperature."""
+    theta (N - 1)/N with the same bath, each against that host temperature.
+
+    ``grains_first_step``: h nu(T_ex) of a DSMC whose collision step ran the grains' pairs before
+    the tracers' (``dsmc.Config.symmetric_collisions`` False).  Its tracers meet grains cooled by
+    eps = zeta h/2 = lambda (1/theta - 1) h nu(T_ex) (the grains' steady energy balance, 2.18) below
+    the T it measures at the end of the step: tau0 is the steady state in a host at theta (1 - eps),
+    times 1 - eps, and D0_1 (reduced with sqrt(T) and T) times sqrt(1 - eps)."""
     with mp.workdps(dps):
         mu, om, al, al0, phi, tex = (mp.mpf(point[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex"))
         st = ref._State(mu, om, al, al0, phi, tex)
         th = st.theta()
         shrink = 1 if n_grains is None else 1 - mp.mpf(1) / n_grains
+
+        def cooled(theta):  # 1 - eps of the grains-first step at the grains' theta
+            return 1 if grains_first_step is None else 1 - st.lam() * (1 / theta - 1) * mp.mpf(grains_first_step)
+
         gauss = {"theta": th, "a2": mp.mpf(0), "tau0": st.tau0(th), "a2_0": mp.mpf(0)}
         c0, sbar = ref.chi0(phi, om), (1 + om) / 2
         params = (mu, al, al0, st.lam(), st.lam0(), ref.chi(phi), c0, sbar)
         x = mp.findroot(lambda *u: [f(*u, *params) for f in model.residuals], [gauss[k] for k in KEYS])
         son = dict(zip(KEYS, (x[i] for i in range(4))))
-        if n_grains is not None:
-            gauss["tau0"] = st.tau0(th * shrink)
-            t = mp.findroot(lambda t0, b0: [f(son["theta"] * shrink, son["a2"], t0, b0, *params)
+        host = {"gaussian": shrink * cooled(th), "sonine": shrink * cooled(son["theta"])}  # the host met, / theta
+        if host["gaussian"] != 1:
+            gauss["tau0"] = st.tau0(th * host["gaussian"])
+            t = mp.findroot(lambda t0, b0: [f(son["theta"] * host["sonine"], son["a2"], t0, b0, *params)
                                             for f in model.residuals[2:]], [son["tau0"], son["a2_0"]])
             son["tau0"], son["a2_0"] = t[0], t[1]
-        for s in (gauss, son):
+        for name, s in (("gaussian", gauss), ("sonine", son)):
             s["nu1"] = model.nu1(mu, s["tau0"], al0, s["a2"], c0, sbar)
-            s["D0_1"] = s["tau0"] / (s["nu1"] + st.lam0() / mp.sqrt(s["theta"] * shrink))  # 4.12
+            s["D0_1"] = s["tau0"] / (s["nu1"] + st.lam0() / mp.sqrt(s["theta"] * host[name]))  # 4.12
+            step = host[name] / shrink  # 1 - eps: the host met against the T measured
+            s["tau0"], s["D0_1"] = s["tau0"] * step, s["D0_1"] * mp.sqrt(step)
         return {"gaussian": gauss, "sonine": son}
 
 
@@ -104,7 +118,7 @@ def first_order(point: dict, model: Model, dps: int = 30) -> dict:
         for i in range(4):
             for j in range(4):
                 J[i, j] = mp.diff(lambda v: rate(i, moved(j, v)), x[j])
-        E, V = mp.eig(J)
+        _, V = mp.eig(J)  # the eigenvalues are not needed: the mode is picked by its theta weight
         k = max(range(4), key=lambda n: abs(V[0, n]) / mp.norm([V[i, n] for i in range(4)]))
         h = [V[i, k] / V[0, k] for i in range(4)]  # d(theta, a2, tau0, a2_0)/d theta
         if max(abs(mp.im(v)) for v in h) > mp.mpf(10) ** (-dps) * max(abs(v) for v in h):
