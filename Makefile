@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport dsmc-normal-solution docs clean-venv
+.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport dsmc-normal-solution dsmc-step-check docs clean-venv
 
 all: generated
 
@@ -124,6 +124,10 @@ nongaussian-transport: $(STAMP)
 # the normal solution's slope dT0/dT by DSMC against both states: docs/dsmc/normal_solution.{json,md} (~45 min)
 dsmc-normal-solution: $(STAMP)
 	$(PY) -m reports.dsmc_normal_solution
+
+# the grains-first collision step's O(dt) bias of T0 against the symmetric step: docs/dsmc/step_check.json (~8 min)
+dsmc-step-check: $(STAMP)
+	$(PY) -m reports.dsmc_step_check
 
 clean-venv:
 	rm -rf $(VENV)

@@ -238,3 +238,24 @@ def test_blocks_are_twenty_steady_state_velocity_relaxation_times():
         sim = dsmc.Simulation(p, dsmc.Config(n_grains=10, n_tracers=10))
         blocks = dsmc._block_steps(sim) * sim.h * min(rates)
         assert abs(blocks - 20) <= 2 * sim.c.sample_every * sim.h * min(rates)
+
+
+def test_the_symmetric_collision_step_removes_the_grains_first_bias():
+    """The grains cool while they collide.  Run before the tracers' (grains first over dt), the
+    tracers meet them eps = zeta dt/2 below the T measured at the end of the step, so the tracers'
+    collision rate falls under its Enskog value n chi0 pi sigma-bar^2 <|g|> by eps w/2 (w: the
+    grains' share of <g^2>, 1/(1 + tau0/mu)), and T0 with it (docs/dsmc/step_check.json; the
+    records' tau0 against the theory with that host: tests/reports/test_dsmc_records.py).  Split
+    symmetrically (grains dt/2, tracers dt, grains dt/2) the step has no O(dt) error.  At
+    dt = 0.25 tau_c (mu = 8, alpha = 0.5, T_ex* = 100) eps = 0.021: a deficit of 0.93 %."""
+    p = dsmc.Params(8.0, 2.0, 0.5, 0.5, 0.2, 100.0)
+    st, k = p.state(), p.rates()
+    eps = k["gamma"] * (1 / st["theta"] - 1) * 0.25 * k["tau_c"]
+    assert eps == pytest.approx(0.021, abs=1e-3)
+    want = {False: -0.5 * eps / (1 + st["tau0"] / p.mu), True: 0.0}
+    for sym in (False, True):
+        r = dsmc.run(p, dsmc.Config(n_grains=400, n_tracers=2000, n_blocks=10, block=30.0, dt=0.25, seed=7,
+                                    symmetric_collisions=sym), progress=False)
+        # per-block ratio: 0.15 to 0.18 % here, so the two steps are 5 to 8 errors apart
+        assert r["nu_g0_excess_err"] < 0.25 * abs(want[False])
+        assert _within(r["nu_g0_excess"], r["nu_g0_excess_err"], want[sym])
