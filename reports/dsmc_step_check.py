@@ -36,15 +36,15 @@ def rows(records: list[dict]) -> list[str]:
     """One line per run: tau0 and the tracers' collision rate against their theories."""
     from reports.nongaussian import simulated
 
-    out = ["| dt/τ_c | collision step | τ0 DSMC | Sonine, simulated system | z | Gaussian | ν_g0 / Enskog − 1 |",
+    out = ["| dt/τ_c | collision step | τ0 DSMC | Sonine, simulated system | z | Gaussian | ν_g0/Enskog − 1 (per block) |",
            "|---|---|---|---|---|---|---|"]
     for r in records:
         th = simulated(r)
         t0 = float(th["sonine"]["tau0"])
-        rate = r["nu_g0"] / r["nu_g0_enskog"] - 1
         out.append(f"| {r['dt_tau_c']:g} | {'symmetric' if r['symmetric_collisions'] else 'grains first'} | "
                    f"{r['tau0']:.5f} ± {r['tau0_err']:.5f} | {t0:.5f} | {(r['tau0'] - t0) / r['tau0_err']:+.1f} | "
-                   f"{float(th['gaussian']['tau0']):.5f} | {100 * rate:+.3f} % |")
+                   f"{float(th['gaussian']['tau0']):.5f} | "
+                   f"{100 * r['nu_g0_excess']:+.3f} ± {100 * r['nu_g0_excess_err']:.3f} % |")
     return out
 
 

@@ -174,7 +174,7 @@ def test_batch_stats_tells_independent_from_correlated_blocks():
 def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
     """40 grains, heavy tracers in a weak bath (mu = 8, alpha = 0.5, T_ex* = 10), one seed with
     and without the drift removed.  Kept, the grains' mean velocity is a mode at T_ex that the
-    tracers follow (dsmc module docstring): their T0 and D0* rise by several errors.  Removed,
+    tracers follow (dsmc module docstring): their D0* rises by more than two errors.  Removed,
     theta, tau0 and D0* are the Sonine state's within 3 sigma (reference_state="sonine", 8th order;
     tau0 and D0* of the tracer among 40 grains, next test) and the total momentum is zero.  theta
     with the drift kept: + (1 - theta)/N."""
@@ -194,8 +194,9 @@ def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
     for key in ("theta", "tau0", "D0"):
         assert _within(clean[key], clean[key + "_err"], want[key]), key
     assert _within(drift["theta"], drift["theta_err"], th["theta"] + (1 - th["theta"]) / 40)
-    for key in ("tau0", "D0"):
-        assert drift[key] - clean[key] > 3 * math.hypot(drift[key + "_err"], clean[key + "_err"]), key
+    # the tracers follow V: with the symmetric step (2026-12-25) seeds 21-24 give D0* +8 +- 2 % and
+    # tau0 +1.6 +- 0.6 % (one run's error of tau0, 0.8 %, is most of that); D0* is asserted
+    assert drift["D0"] - clean["D0"] > 2 * math.hypot(drift["D0_err"], clean["D0_err"])
     sim = dsmc.Simulation(p, dsmc.Config(n_grains=40, n_tracers=10))
     sim.advance(20)
     assert np.abs(sim.v.sum(0)).max() < 1e-12
