@@ -177,14 +177,17 @@ class Simulation:
             self._tracer_pairs(h)
             self._grain_pairs(h / 2)
         else:
-            vmax = np.sqrt((self.v**2).sum(1).max())
+            vmax = self._vmax()
             self._grain_pairs(h, vmax)
             self._tracer_pairs(h, vmax)
 
+    def _vmax(self) -> float:
+        """The grains' largest speed now, for the majorant g_max."""
+        return np.sqrt((self.v**2).sum(1).max())
+
     def _grain_pairs(self, h, vmax=None):
         k, c = self.k, self.c
-        vmax = np.sqrt((self.v**2).sum(1).max()) if vmax is None else vmax
-        gmax = 2 * vmax
+        gmax = 2 * (self._vmax() if vmax is None else vmax)
         expect = (c.n_grains - 1) / 2 * k["n"] * k["chi"] * 4 * math.pi * gmax * h + self.carry[0]
         m = int(expect)
         self.carry[0] = expect - m
@@ -198,9 +201,8 @@ class Simulation:
     def _tracer_pairs(self, h, vmax=None):
         """Tracer-grain candidates (only the tracer changes)."""
         k, c = self.k, self.c
-        vmax = np.sqrt((self.v**2).sum(1).max()) if vmax is None else vmax
         v0max = np.sqrt((self.v0**2).sum(1).max())
-        gmax0 = vmax + v0max
+        gmax0 = (self._vmax() if vmax is None else vmax) + v0max
         expect = c.n_tracers * k["n"] * k["chi0"] * 4 * math.pi * k["sbar"] ** 2 * gmax0 * h + self.carry[1]
         m = int(expect)
         self.carry[1] = expect - m
