@@ -12,6 +12,8 @@ import pytest
 import sonine_gen
 from sonine_gen import cli
 from sonine_gen.simulation import dsmc, relaxation
+from conftest import NONGAUSSIAN_MODEL
+
 SMALL = dict(n_grains=1000, n_tracers=1000)
 
 
@@ -70,6 +72,31 @@ def test_inelastic_point_against_the_steady_state_theory():
     th = sonine_gen.evaluate(**vars(p))
     assert r["theta_err"] < 2e-3 and r["tau0_err"] < 2.5e-3
     assert abs(r["theta"] / th["theta"] - 1) < 5e-3 and abs(r["tau0"] / th["tau0"] - 1) < 5e-3
+    # theta from the energy balance: about (1 - theta) 3/2 = 0.06 times the direct error near theta = 1
+    # (docs/dsmc/campaign.json: 0.05 to 0.2), so 3 sigma is 5e-4 and the Gaussian theory suffices
+    # (its a2 moves theta by 2e-5); the direct and the balance estimators of the same run agree
+    assert r["theta_balance_err"] < r["theta_err"] / 4
+    assert _within(r["theta_balance"], r["theta_balance_err"], float(th["theta"]))
+    assert _within(r["theta"], r["theta_err"], r["theta_balance"])
+    assert _within(r["tau0_balance"], r["tau0_balance_err"], float(th["tau0"]), k=3.5)
+
+
+def test_the_energy_balance_books_the_collisions_exactly(elastic):
+    """The collisions' loss (``Simulation.loss``) is the kinetic energy they took, to rounding, for
+    the grains (whose momentum they keep) and the tracers; elastic grains lose none, so their
+    balance theta is 1 exactly."""
+    sim = dsmc.Simulation(dsmc.Params(8.0, 2.0, 0.7, 0.6, 0.2, 1.0), dsmc.Config(**SMALL, seed=6))
+    sim.advance(50)
+    energy = lambda: (0.5 * (sim.v**2).sum(), 0.5 * sim.p.mu * (sim.v0**2).sum())  # noqa: E731
+    before, loss = energy(), list(sim.loss)
+    sim._collide(5 * sim.h)
+    after = energy()
+    took = [b - a for b, a in zip(before, after)]
+    assert sum(sim.n_coll) > 1000 and took[0] > 0 and took[1] != 0
+    for k in range(2):
+        assert sim.loss[k] - loss[k] == pytest.approx(took[k], rel=1e-10, abs=1e-9)
+    assert elastic["theta_balance"] == 1.0 and elastic["theta_balance_err"] == 0.0
+    assert _within(elastic["tau0_balance"], elastic["tau0_balance_err"], 1.0)
 
 
 def test_same_seed_same_numbers_and_checkpoint_resume(tmp_path):
@@ -171,6 +198,7 @@ def test_batch_stats_tells_independent_from_correlated_blocks():
 
 
 
+@pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # reports.nongaussian.reference
 def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
     """40 grains, heavy tracers in a weak bath (mu = 8, alpha = 0.5, T_ex* = 10), one seed with
     and without the drift removed.  Kept, the grains' mean velocity is a mode at T_ex that the
@@ -202,6 +230,7 @@ def test_the_grains_drift_is_removed_and_would_bias_a_small_system():
     assert np.abs(sim.v.sum(0)).max() < 1e-12
 
 
+@pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # reports.nongaussian.reference
 def test_a_tracer_among_few_grains_meets_one_grains_temperature():
     """With the drift removed the grains' N - 1 internal degrees of freedom keep the infinite
     system's theta, but a tracer meets one grain at a time, whose <v^2>/d is (N - 1)/N of it: its

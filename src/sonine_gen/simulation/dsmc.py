@@ -153,6 +153,7 @@ class Simulation:
         self.t = 0.0
         self.carry = [0.0, 0.0]  # fractional candidate counts (grain pairs, tracer pairs)
         self.n_coll = [0, 0]
+        self.loss = [0.0, 0.0]  # kinetic energy taken by collisions (grains, tracers), for ``balance``
 
     # ------------------------------------------------------------------ dynamics
     def _bath(self, h):
@@ -235,8 +236,11 @@ class Simulation:
                 dv = (0.5 * (1 + self.p.alpha) * sg)[:, None] * ss
                 self.v[a] -= dv
                 self.v[b] += dv
+                self.loss[0] += 0.25 * (1 - self.p.alpha**2) * float((sg**2).sum())  # m = 1, reduced mass 1/2
             else:
+                e_before = (self.v0[a] ** 2).sum()
                 self.v0[a] -= (self.k["M"] * (1 + self.p.alpha0) * sg)[:, None] * ss
+                self.loss[1] += 0.5 * self.p.mu * float(e_before - (self.v0[a] ** 2).sum())
             done += int(acc.sum())
             idx = idx[~free]
         return done
@@ -261,12 +265,29 @@ class Simulation:
         self.advance(int(math.ceil(max(self.c.burn_in * self.tau_c, 10 * relax) / self.h)))
 
     # --------------------------------------------------------------- measurement
+    def _dof(self) -> int:
+        """The grains' velocities that carry their temperature: N - 1 with the drift removed."""
+        return self.c.n_grains - (1 if self.c.remove_drift else 0)
+
+    def balance(self, loss, steps: int) -> tuple[float, float]:
+        """theta and T0/T_ex from the energy the collisions took over ``steps`` steps (``loss``:
+        grains, tracers), not from the velocities: the energy balance of the step.  A bath
+        half-step maps the mean kinetic energy E -> q E + (1 - q) E_ex (q = e^(-gamma h), E_ex
+        its value at T_ex) and the collisions take L in between, so the steady state has
+        <E> = E_ex - q <L>/(1 - q^2) exactly, for any h and N.  <L> fluctuates with T^(3/2)
+        but enters multiplied by 1 - theta, so this theta's error is about (1 - theta) times the
+        direct one's (a control variate: docs/dsmc.md, "Energy balance")."""
+        out = []
+        for L, g, n in ((loss[0], self.k["gamma"], self._dof()), (loss[1], self.k["gamma0"], self.c.n_tracers)):
+            q = math.exp(-g * self.h)
+            out.append(1 - q * L / steps / ((1 - q * q) * D * n / 2))  # m = T_ex = 1
+        return out[0], out[1]
+
     def temperature(self) -> float:
         """The grains' T per sample, theta's estimator: with the drift removed, of the N - 1
         internal degrees of freedom, whose energy balance is the infinite system's (pairs of grains
         see it: <g^2> = 2 d T/m); one grain's velocity, the host a tracer meets, has (N - 1)/N of it."""
-        n = self.c.n_grains
-        return (self.v**2).sum() / (D * (n - 1 if self.c.remove_drift else n))
+        return (self.v**2).sum() / (D * self._dof())
 
     def _mean_g(self, pairs=2000):
         """<|g|> over random grain pairs and random tracer-grain pairs."""
@@ -283,7 +304,7 @@ class Simulation:
         half = length_steps // 2
         r0_start, v0_start = self.r0.copy(), self.v0.copy()
         r_start = self.r.copy()
-        n_start = list(self.n_coll)
+        n_start, loss_start = list(self.n_coll), list(self.loss)
         acc = {k: 0.0 for k in ("T_int", "T", "T0", "v4", "v04", "g", "g0", "nu")}
         samples = 0
         for chunk in range(length_steps // c.sample_every):  # half is a multiple of sample_every
@@ -316,8 +337,10 @@ class Simulation:
         k = self.k
         nu_g0 = (self.n_coll[1] - n_start[1]) / (c.n_tracers * dur)
         nu_g0_enskog = k["n"] * k["chi0"] * math.pi * k["sbar"] ** 2 * avg["g0"]
+        theta_b, T0_b = self.balance([a - b for a, b in zip(self.loss, loss_start)], length_steps)
         return {
             "theta": avg["T_int"], "tau0": avg["T0"] / T,
+            "theta_balance": theta_b, "tau0_balance": T0_b / (theta_b * self._dof() / c.n_grains),
             "a2": D / (D + 2) * avg["v4"] - 1, "a2_0": D / (D + 2) * avg["v04"] - 1,
             "D0_einstein": self.p.mu * nu * slope0 / (2 * D * T),
             "D0_green_kubo": self.p.mu * nu * gk0 / (D * T),
@@ -435,7 +458,7 @@ def summarize(params: Params, config: Config, blocks: list[dict], wall: float = 
 
 
 #: the quantities whose block means get the independence checks of :func:`batch_stats`
-BATCH_KEYS = ("theta", "tau0", "a2", "a2_0", "D0_einstein")
+BATCH_KEYS = ("theta", "tau0", "a2", "a2_0", "D0_einstein", "theta_balance", "tau0_balance")
 #: block groupings of the batch-means check
 BATCH_GROUPS = (1, 2, 4)
 
@@ -448,7 +471,9 @@ def batch_stats(x: np.ndarray) -> dict:
     (-1/n on average for independent blocks)."""
     errs = [float(x[: len(x) // g * g].reshape(-1, g).mean(1).std(ddof=1) / math.sqrt(len(x) // g))
             for g in BATCH_GROUPS]
-    return {"err_groups_1_2_4": errs, "lag1": float(np.corrcoef(x[:-1], x[1:])[0, 1])}
+    # constant block means (theta_balance of elastic grains, exactly 1) have no correlation to measure
+    lag1 = float(np.corrcoef(x[:-1], x[1:])[0, 1]) if np.ptp(x) > 0 else 0.0
+    return {"err_groups_1_2_4": errs, "lag1": lag1}
 
 
 def compare(record: dict) -> dict:
