@@ -21,7 +21,7 @@ from pathlib import Path
 from sonine_gen.simulation import dsmc
 from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import nongaussian_mp
-from sonine_gen.validation.dsmc_stats import chi2n_null, p_above, same_state
+from sonine_gen.validation.dsmc_stats import chi2n_null, p_above, pooled_errors, same_state
 from sonine_gen.validation.nongaussian_mp import KEYS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -142,6 +142,53 @@ def table(points) -> tuple[list[str], dict]:
                          f"{zs[0]:+.1f} | {zs[1]:+.1f}")
         rows.append("| " + " | ".join(cells) + " |")
     return rows, {k: sum(v) / len(v) for k, v in chi2.items()}
+
+
+#: the direct estimators and their energy-balance twins (``dsmc.Simulation.balance``)
+BALANCE = {"theta": "theta_balance", "tau0": "tau0_balance"}
+
+
+def grain_pooled_errors(points: list[dict], key: str) -> list[float]:
+    """The errors of a grains' quantity ``key`` of ``points`` with the block variance pooled over
+    the runs of one grain state (``dsmc_stats.pooled_errors``; exactly-known values keep 0)."""
+    return list(pooled_errors([p[f"{key}_err"] for p in points], [p["block_length_tau_c"] for p in points],
+                              [p["n_blocks"] for p in points], [tuple(p[c] for c in STATE["grains"]) for p in points]))
+
+
+def balance_rows(points: list[dict]) -> tuple[list[str], dict, int]:
+    """theta and tau0 from the collisions' energy loss next to the direct estimators, per record
+    that has them, against the simulated system's Sonine and Gaussian states, with each run's own
+    errors and, for theta, the errors pooled over the runs of one grain state ("pooled"); chi^2/n
+    of each and the number of records."""
+    points = [p for p in points if "theta_balance" in p and p["theta_balance_err"] > 0]  # elastic: exact
+    if not points:
+        return ["(no record carries the balance estimators)"], {}, 0
+    pooled = {k: grain_pooled_errors(points, k) for k in BALANCE}
+    pooled.update({"theta_balance": grain_pooled_errors(points, "theta_balance")})
+    cols = [*BALANCE.items()]
+    chi2 = {}
+    rows = []
+    for i, p in enumerate(points):
+        res, cells = simulated(p), [f"{p[k]:g}" for k in ("mu", "omega", "alpha", "alpha0")]
+        for q, b in cols:
+            for k in (q, b):
+                zs = {s: (p[k] - float(res[s][q])) / p[f"{k}_err"] for s in ("gaussian", "sonine")}
+                if k in ("theta", "theta_balance"):
+                    zs["pooled"] = (p[k] - float(res["sonine"][q])) / pooled[k][i]
+                for s, z in zs.items():
+                    chi2.setdefault((s, k), []).append(z * z)
+                extra = f", {zs['pooled']:+.1f}" if "pooled" in zs else ""
+                cells.append(f"{p[k]:.5f} ± {p[f'{k}_err']:.5f} | {zs['sonine']:+.1f} ({zs['gaussian']:+.1f}){extra}")
+            cells.append(f"{p[f'{b}_err'] / p[f'{q}_err']:.2f}")
+        rows.append("| " + " | ".join(cells) + " |")
+    head = ["| μ | ω | α | α0 | θ direct | z S (G), S pooled | θ balance | z S (G), S pooled | σ ratio | τ0 direct | "
+            "z S (G) | τ0 balance | z S (G) | σ ratio |", "|" + "---|" * 14]
+    chi = {k: sum(v) / len(v) for k, v in chi2.items()}
+    keys = [k for q in cols for k in q]
+    tail = ["", "| χ²/n | " + " | ".join(keys) + " |", "|---|" + "---|" * len(keys),
+            *[f"| {s} | " + " | ".join(f"{chi[(s, k)]:.2f}" if (s, k) in chi else "" for k in keys) + " |"
+              for s in ("gaussian", "sonine", "pooled")]]
+    return head + rows + tail, chi, len(points)
 
 
 #: the issue's grid (theory only): where the Gaussian state's error grows
@@ -286,7 +333,8 @@ def null_line(observed: dict, n_points: int, n_blocks: int) -> str:
 #: what fixes a run's physical state: all of the point for the tracer's quantities, and for the
 #: grains' (theta, a2) only alpha, phi and T_ex*, which the tracers do not change
 STATE = {"point": ("mu", "omega", "alpha", "alpha0", "phi", "tex"), "grains": ("alpha", "phi", "tex")}
-SAME_STATE = {"theta": "grains", "a2": "grains", "tau0": "point", "a2_0": "point", "D0": "point"}
+SAME_STATE = {"theta": "grains", "a2": "grains", "tau0": "point", "a2_0": "point", "D0": "point",
+              "theta_balance": "grains", "tau0_balance": "point"}
 
 
 def step_rows() -> list[str]:
@@ -305,7 +353,7 @@ def same_state_rows(sets: dict) -> list[str]:
     rows = ["| records | quantity | runs | states | dof | χ²/dof | P(≥) |", "|---|---|---|---|---|---|---|"]
     for name, recs in sets.items():
         for k, state in SAME_STATE.items():
-            rs = [r for r in recs if f"{k}_err" in r]
+            rs = [r for r in recs if r.get(f"{k}_err", 0) > 0]  # an exact value (elastic theta_balance) tests nothing
             chi2, dof = same_state([measured(r, k) for r in rs], [r[f"{k}_err"] for r in rs],
                                    [tuple(r[c] for c in STATE[state]) for r in rs])
             if dof:
@@ -340,6 +388,7 @@ def main() -> None:
     points = [p for p in json.loads(CAMPAIGN.read_text()) if all(f"{k}_err" in p for k in KEYS)]
     strong = json.loads(STRONG.read_text()) if STRONG.exists() else []
     rows, chi2 = table(points)
+    balance, balance_chi2, n_balance = balance_rows(points)
     rows_s, chi2_s = table(strong) if strong else ([], {})
     d0, d0_chi2 = d0_rows([p for p in points if "D0_err" in p])
     d0s, d0s_chi2 = d0_rows(strong) if strong else ([], {})
@@ -367,6 +416,19 @@ def main() -> None:
         *_chi2_lines(chi2),
         "",
         null_line({k: chi2[("sonine", k)] for k in KEYS}, len(points), points[0]["n_blocks"]),
+        "",
+        "## θ and τ0 from the energy balance (the campaign's records)",
+        "",
+        "The collisions' energy loss L gives θ a second estimator, exact in the mean for the simulated process: a",
+        "bath half-step maps E → qE + (1 − q)E_ex, so the steady state has ⟨E⟩ = E_ex − q⟨L⟩/(1 − q²)",
+        "(`dsmc.Simulation.balance`; the tracers' alike for T0). L fluctuates with T^(3/2), but it enters",
+        "times 1 − θ: near θ = 1 its error is a tenth of the direct one's (σ ratio: balance over direct, same run).",
+        "z against the simulated system's Sonine state (Gaussian in brackets).",
+        "",
+        *balance,
+        "",
+        null_line({k: balance_chi2[("sonine", k)] for k in BALANCE.values()}, n_balance,
+                  points[0]["n_blocks"]) if balance_chi2 else "",
         "",
         "## Strong inelasticity: α = 0.5 and 0.7 (`docs/dsmc/strong.json`, `python -m reports.dsmc_strong`)",
         "",

@@ -1,5 +1,6 @@
 """The committed DSMC records of the collision-step check against the theory of the system each
-one simulated (docs/dsmc/step_check.json, ``python -m reports.dsmc_step_check``; issue 17, step 7).
+one simulated (docs/dsmc/step_check.json, ``python -m reports.dsmc_step_check``; issue 17, step 7),
+and the campaign's energy-balance estimators against the Sonine state (step 8).
 
 The grains-first step shows its tracers a host cooled by eps = zeta dt/2; ``nongaussian_mp.solve``
 with ``grains_first_step`` is the tracer's steady state in that host.  These records are
@@ -15,6 +16,9 @@ from pathlib import Path
 import pytest
 
 from sonine_gen.simulation import dsmc
+from conftest import NONGAUSSIAN_MODEL
+
+pytestmark = pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # one worker derives it (tests/conftest.py)
 
 ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "dsmc" / "step_check.json"
@@ -50,3 +54,24 @@ def test_the_grains_first_step_lowers_the_tracers_collision_rate_by_eps_w_over_2
         want = 0.0 if r["symmetric_collisions"] else -0.5 * eps / (1 + st["tau0"] / p.mu)
         assert abs(r["nu_g0_excess"] - want) <= 3 * r["nu_g0_excess_err"]
         assert r["nu_g0_excess_err"] < abs(0.5 * eps / (1 + st["tau0"] / p.mu)) / 3
+
+
+def test_the_campaigns_energy_balance_meets_the_sonine_state():
+    """docs/dsmc/campaign.json (alpha = 0.9, ``make dsmc``; step 8 of docs/non_gaussian_state.md).
+    theta from the energy balance (``dsmc.Simulation.balance``, errors 0.05-0.2 of the direct
+    estimator's) with the block variance pooled over the 25 runs of the one grain state
+    (``reports.nongaussian.grain_pooled_errors``): within 3 sigma of the Sonine state everywhere,
+    chi^2/n <= 1.3 (the direct theta's mean offset of 3.6e-4 would be 3 of these errors at every
+    point).  tau0 from the tracers' balance (errors 0.26-0.78 of the direct ones) tells the Sonine
+    state from the Gaussian one, which the direct tau0 does not (chi^2/n 1.46 and 1.20)."""
+    from reports.nongaussian import balance_rows, grain_pooled_errors, simulated
+
+    recs = [r for r in json.loads((ROOT / "docs" / "dsmc" / "campaign.json").read_text()) if r["alpha"] < 1]
+    assert len(recs) == 25
+    pooled = grain_pooled_errors(recs, "theta_balance")
+    z = [(r["theta_balance"] - float(simulated(r)["sonine"]["theta"])) / e for r, e in zip(recs, pooled)]
+    assert max(map(abs, z)) < 3 and sum(x * x for x in z) / len(z) <= 1.3, z
+    assert max(r["theta_balance_err"] / r["theta_err"] for r in recs) < 0.25
+    chi = balance_rows(recs)[1]
+    assert chi[("sonine", "tau0_balance")] < chi[("gaussian", "tau0_balance")] - 0.5
+    assert chi[("sonine", "tau0_balance")] < 1.4

@@ -58,6 +58,22 @@ def same_state(values, errs, groups) -> tuple[float, int]:
     return chi2, dof
 
 
+def pooled_errors(errs, block_lengths, n_blocks, groups) -> np.ndarray:
+    """Per run, the standard error from the block variance pooled over the runs of its group (one
+    physical state): the variance of a block mean times its length is a property of the state,
+    so s^2 L is averaged within the group and each run gets sqrt(<s^2 L>/(L n)).  A run's own
+    error from n blocks scatters by 1/sqrt(2(n - 1)) (16 % at n = 20) for Gaussian block means,
+    and by more when they have tails; the pooled one by that over the square root of the runs."""
+    e, L, n = (np.asarray(x, float) for x in (errs, block_lengths, n_blocks))
+    g = list(groups)
+    s2L = e**2 * n * L
+    out = np.empty_like(e)
+    for key in dict.fromkeys(g):
+        sel = np.array([x == key for x in g])
+        out[sel] = np.sqrt(s2L[sel].mean() / (L[sel] * n[sel]))
+    return out
+
+
 def z_stats(theory, d0, err) -> dict:
     """z of ``theory`` against DSMC values ``d0`` +- ``err`` (arrays over the campaign), chi^2,
     its p-value and the counts of |z| above 2 and 3."""
