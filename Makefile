@@ -48,7 +48,7 @@ tex-deps:
 	fi
 
 test: check-generated tex-deps
-	$(PY) -m pytest -q -n 2
+	$(PY) -m pytest -q -n 2 --dist loadgroup --durations=20
 
 bench: generated
 	$(PY) -m benchmarks.bench_evaluate --csv docs/figures/speed_accuracy.csv

@@ -13,6 +13,12 @@ from sonine_gen.runtime.sweep import sample_box  # noqa: F401  (re-exported for 
 KEYS = REFERENCE_KEYS
 EXTRA_KEYS = tuple(k for k in tracer_d3.OUTPUT_KEYS if k not in REFERENCE_KEYS)
 
+#: xdist groups (``make test`` runs ``--dist loadgroup``): the tests that need one slow, per-process
+#: derivation run on one worker, so that it is done once and the other worker goes on meanwhile.
+#: SHEET: the formula sheet of every scene (about a minute); NONGAUSSIAN_MODEL: the moment
+#: equations of the non-Gaussian state, ``derivations.nongaussian.steady_residuals(3)`` (half a minute)
+SHEET, NONGAUSSIAN_MODEL = "formula_sheet", "nongaussian_model"
+
 
 @pytest.fixture(scope="session")
 def box_points():

@@ -23,6 +23,9 @@ from derivations import nongaussian as ng
 from reports.nongaussian import reference
 from sonine_gen.engine.moments import d
 from sonine_gen.validation.quadrature import Species, _dot, maxwellian_moment
+from conftest import NONGAUSSIAN_MODEL
+
+pytestmark = pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # one worker derives it (tests/conftest.py)
 
 al = ng.alpha
 

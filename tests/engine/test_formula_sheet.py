@@ -17,6 +17,9 @@ import sympy as sp
 from _model import ROOT
 from derivations.scenes import SCENES
 from sonine_gen.engine.printers import latex_sheet as sheet
+from conftest import SHEET
+
+pytestmark = pytest.mark.xdist_group(SHEET)  # one worker derives it (tests/conftest.py)
 GEN = ROOT / "generated"
 STEMS = [s[0] for s in SCENES]
 

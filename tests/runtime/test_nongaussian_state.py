@@ -26,6 +26,9 @@ from sonine_gen.runtime import nongaussian
 from sonine_gen.runtime.sweep import sample_box
 
 from _boxes import CORNERS as SHARED, admitted_box
+from conftest import NONGAUSSIAN_MODEL
+
+pytestmark = pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # one worker derives it (tests/conftest.py)
 
 
 

@@ -31,6 +31,9 @@ from sonine_gen.runtime import nongaussian, normal_solution
 from sonine_gen.runtime.sweep import sample_box
 
 from _boxes import CORNERS as SHARED, admitted_box
+from conftest import NONGAUSSIAN_MODEL
+
+pytestmark = pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # one worker derives it (tests/conftest.py)
 
 CORNERS = (SHARED[:3] + [dict(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.2, tex=100.0)] + SHARED[3:]
            + [dict(mu=2.3, omega=1.2, alpha=0.3, alpha0=0.9, phi=0.45, tex=1.5)])

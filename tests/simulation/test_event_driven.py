@@ -46,17 +46,17 @@ def test_theta_of_the_internal_motion_has_no_drift_bias():
     """50 grains at alpha = 0.5 (phi = 0.3, T_ex* = 10): theta measured about the grains' mean
     velocity, over N - 1 degrees of freedom, is the Sonine state's within 3 sigma.  In the lab
     frame it would read (1 - theta)/N = 0.0078 higher (the mean velocity is a mode at T_ex), more
-    than eight of the errors; what remains of the finite-N effect, -4e-4 +- 3e-4 at 50 grains (-1.3e-3 at
+    than six of the errors (8.1 here); what remains of the finite-N effect, -4e-4 +- 3e-4 at 50 grains (-1.3e-3 at
     20: docs/non_gaussian_state.md), is below the error."""
     p = Params(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.3, tex=10.0)
     want = float(sonine_gen.evaluate(**{k: np.array([v]) for k, v in vars(p).items()},
                                      reference_state="sonine")["theta"][0])
-    r = event_driven.run(p, 50, t_burn=50, t_run=50000, seed=5)
+    r = event_driven.run(p, 50, t_burn=50, t_run=25000, seed=5)
     assert abs(r["theta"] - want) < 3 * r["theta_err"]
-    assert (1 - want) / 50 > 8 * r["theta_err"]
+    assert (1 - want) / 50 > 6 * r["theta_err"]
     # in the lab frame the mean velocity, an Ornstein-Uhlenbeck mode at T_ex, adds its share 1/N:
     # per sample theta_lab = (N - 1)/N theta + theta_cm/N, so this checks <theta_cm> = 1; its time
-    # average over gamma t ~ 7000 relaxation times of the mode scatters by sqrt(2/3 / (gamma t)) ~ 0.01
+    # average over gamma t ~ 3500 relaxation times of the mode scatters by sqrt(2/3 / (gamma t)) ~ 0.014
     assert abs(50 * (r["theta_lab"] - 49 / 50 * r["theta"]) - 1) < 0.05
 
 

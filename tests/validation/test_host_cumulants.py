@@ -19,6 +19,9 @@ from derivations import nongaussian_a3 as n3
 from reports.host_cumulants import bath
 from reports.nongaussian import reference
 from sonine_gen.validation import host_cumulants as hc
+from conftest import NONGAUSSIAN_MODEL
+
+pytestmark = pytest.mark.xdist_group(NONGAUSSIAN_MODEL)  # one worker derives it (tests/conftest.py)
 
 POINTS = [dict(mu=8.0, omega=2.0, alpha=0.5, alpha0=0.5, phi=0.3, tex=10.0),
           dict(mu=0.5, omega=0.5, alpha=0.9, alpha0=0.9, phi=0.2, tex=1.0)]
