@@ -355,13 +355,16 @@ class Simulation:
     # --------------------------------------------------------------- checkpoints
     def state(self) -> dict:
         return {"v": self.v, "v0": self.v0, "r": self.r, "r0": self.r0,
-                "scalars": np.array([self.t, *self.carry, *self.n_coll], dtype=float),
+                "scalars": np.array([self.t, *self.carry, *self.n_coll, *self.loss], dtype=float),
                 "rng": np.frombuffer(json.dumps(self.rng.bit_generator.state).encode(), dtype=np.uint8)}
 
     def restore(self, st: dict):
         self.v, self.v0, self.r, self.r0 = (np.array(st[k]) for k in ("v", "v0", "r", "r0"))
         s = st["scalars"]
         self.t, self.carry, self.n_coll = float(s[0]), [float(s[1]), float(s[2])], [int(s[3]), int(s[4])]
+        # the booked loss (absent from checkpoints written before 2026-12-25): a block's loss is a
+        # difference of this running sum, so a resumed run rounds it as an uninterrupted one
+        self.loss = [float(s[5]), float(s[6])] if len(s) > 6 else [0.0, 0.0]
         self.rng.bit_generator.state = json.loads(bytes(st["rng"]).decode())
 
 
