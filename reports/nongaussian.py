@@ -163,8 +163,7 @@ def balance_rows(points: list[dict]) -> tuple[list[str], dict, int]:
     points = [p for p in points if "theta_balance" in p and p["theta_balance_err"] > 0]  # elastic: exact
     if not points:
         return ["(no record carries the balance estimators)"], {}, 0
-    pooled = {k: grain_pooled_errors(points, k) for k in BALANCE}
-    pooled.update({"theta_balance": grain_pooled_errors(points, "theta_balance")})
+    pooled = {k: grain_pooled_errors(points, k) for k in ("theta", "theta_balance")}  # the grains' quantity
     cols = [*BALANCE.items()]
     chi2 = {}
     rows = []
