@@ -28,7 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
-from sonine_gen.simulation.dsmc import Config, Params, Simulation, _block_steps, batch_stats
+from sonine_gen.simulation.dsmc import Config, Params, Simulation, _block_steps
+from sonine_gen.simulation.estimators import batch_stats
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "dsmc" / "bias.json"

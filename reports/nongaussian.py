@@ -21,7 +21,7 @@ from pathlib import Path
 from sonine_gen.simulation import dsmc
 from sonine_gen.simulation.estimators import measured
 from sonine_gen.validation import nongaussian_mp
-from sonine_gen.validation.dsmc_stats import chi2n_null, p_above, pooled_errors, same_state
+from sonine_gen.validation.dsmc_stats import chi2n_null, p_above, same_state
 from sonine_gen.validation.nongaussian_mp import KEYS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -144,52 +144,6 @@ def table(points) -> tuple[list[str], dict]:
     return rows, {k: sum(v) / len(v) for k, v in chi2.items()}
 
 
-#: the direct estimators and their energy-balance twins (``dsmc.Simulation.balance``)
-BALANCE = {"theta": "theta_balance", "tau0": "tau0_balance"}
-
-
-def grain_pooled_errors(points: list[dict], key: str) -> list[float]:
-    """The errors of a grains' quantity ``key`` of ``points`` with the block variance pooled over
-    the runs of one grain state (``dsmc_stats.pooled_errors``; exactly-known values keep 0)."""
-    return list(pooled_errors([p[f"{key}_err"] for p in points], [p["block_length_tau_c"] for p in points],
-                              [p["n_blocks"] for p in points], [tuple(p[c] for c in STATE["grains"]) for p in points]))
-
-
-def balance_rows(points: list[dict]) -> tuple[list[str], dict, int]:
-    """theta and tau0 from the collisions' energy loss next to the direct estimators, per record
-    that has them, against the simulated system's Sonine and Gaussian states, with each run's own
-    errors and, for theta, the errors pooled over the runs of one grain state ("pooled"); chi^2/n
-    of each and the number of records."""
-    points = [p for p in points if "theta_balance" in p and p["theta_balance_err"] > 0]  # elastic: exact
-    if not points:
-        return ["(no record carries the balance estimators)"], {}, 0
-    pooled = {k: grain_pooled_errors(points, k) for k in ("theta", "theta_balance")}  # the grains' quantity
-    cols = [*BALANCE.items()]
-    chi2 = {}
-    rows = []
-    for i, p in enumerate(points):
-        res, cells = simulated(p), [f"{p[k]:g}" for k in ("mu", "omega", "alpha", "alpha0")]
-        for q, b in cols:
-            for k in (q, b):
-                zs = {s: (p[k] - float(res[s][q])) / p[f"{k}_err"] for s in ("gaussian", "sonine")}
-                if k in ("theta", "theta_balance"):
-                    zs["pooled"] = (p[k] - float(res["sonine"][q])) / pooled[k][i]
-                for s, z in zs.items():
-                    chi2.setdefault((s, k), []).append(z * z)
-                extra = f", {zs['pooled']:+.1f}" if "pooled" in zs else ""
-                cells.append(f"{p[k]:.5f} ± {p[f'{k}_err']:.5f} | {zs['sonine']:+.1f} ({zs['gaussian']:+.1f}){extra}")
-            cells.append(f"{p[f'{b}_err'] / p[f'{q}_err']:.2f}")
-        rows.append("| " + " | ".join(cells) + " |")
-    head = ["| μ | ω | α | α0 | θ direct | z S (G), S pooled | θ balance | z S (G), S pooled | σ ratio | τ0 direct | "
-            "z S (G) | τ0 balance | z S (G) | σ ratio |", "|" + "---|" * 14]
-    chi = {k: sum(v) / len(v) for k, v in chi2.items()}
-    keys = [k for q in cols for k in q]
-    tail = ["", "| χ²/n | " + " | ".join(keys) + " |", "|---|" + "---|" * len(keys),
-            *[f"| {s} | " + " | ".join(f"{chi[(s, k)]:.2f}" if (s, k) in chi else "" for k in keys) + " |"
-              for s in ("gaussian", "sonine", "pooled")]]
-    return head + rows + tail, chi, len(points)
-
-
 #: the issue's grid (theory only): where the Gaussian state's error grows
 GRID = dict(alpha=(0.5, 0.7, 0.9), tex=(0.1, 1.0, 10.0, 100.0))
 GRID_FIXED = [dict(mu=8.0, omega=2.0, alpha0=a0, phi=0.2) for a0 in (0.5, 0.9)] + [dict(mu=0.5, omega=0.5, alpha0=0.5,
@@ -240,7 +194,7 @@ def cost_rows(points: list[dict]) -> list[str]:
 
 def block_rows(points: list[dict]) -> list[str]:
     """Are the block errors the errors?  Per DSMC point with the batch statistics of
-    ``simulation.dsmc.batch_stats``: the lag-1 correlation of the block means and the ratio of
+    ``simulation.estimators.batch_stats``: the lag-1 correlation of the block means and the ratio of
     the batch-means error of groups of 4 blocks to the block error, per quantity; then their
     means over every point and quantity against what independent blocks give (lag1 ~ -1/n,
     ratio ~ 1)."""
@@ -387,6 +341,8 @@ def main() -> None:
     points = [p for p in json.loads(CAMPAIGN.read_text()) if all(f"{k}_err" in p for k in KEYS)]
     strong = json.loads(STRONG.read_text()) if STRONG.exists() else []
     rows, chi2 = table(points)
+    from reports.nongaussian_balance import BALANCE, balance_rows
+
     balance, balance_chi2, n_balance = balance_rows(points)
     rows_s, chi2_s = table(strong) if strong else ([], {})
     d0, d0_chi2 = d0_rows([p for p in points if "D0_err" in p])

@@ -60,11 +60,12 @@ def test_the_campaigns_energy_balance_meets_the_sonine_state():
     """docs/dsmc/campaign.json (alpha = 0.9, ``make dsmc``; step 8 of docs/non_gaussian_state.md).
     theta from the energy balance (``dsmc.Simulation.balance``, errors 0.05-0.2 of the direct
     estimator's) with the block variance pooled over the 25 runs of the one grain state
-    (``reports.nongaussian.grain_pooled_errors``): within 3 sigma of the Sonine state everywhere,
+    (``reports.nongaussian_balance.grain_pooled_errors``): within 3 sigma of the Sonine state everywhere,
     chi^2/n <= 1.3 (the direct theta's mean offset of 3.6e-4 would be 3 of these errors at every
     point).  tau0 from the tracers' balance (errors 0.26-0.78 of the direct ones) tells the Sonine
     state from the Gaussian one, which the direct tau0 does not (chi^2/n 1.46 and 1.20)."""
-    from reports.nongaussian import balance_rows, grain_pooled_errors, simulated
+    from reports.nongaussian import simulated
+    from reports.nongaussian_balance import balance_rows, grain_pooled_errors
 
     recs = [r for r in json.loads((ROOT / "docs" / "dsmc" / "campaign.json").read_text()) if r["alpha"] < 1]
     assert len(recs) == 25

@@ -183,7 +183,7 @@ def test_batch_stats_tells_independent_from_correlated_blocks():
     """Batch means of iid block values stay flat with the grouping and their lag-1 correlation is
     ~0; for an AR(1) series with coefficient 0.8 the grouped error grows (towards
     sqrt((1 + 0.8)/(1 - 0.8)) = 3 for long groups) and lag1 is ~0.8."""
-    from sonine_gen.simulation.dsmc import batch_stats
+    from sonine_gen.simulation.estimators import batch_stats
 
     rng = np.random.default_rng(0)
     iid = batch_stats(rng.normal(size=4000))

@@ -57,6 +57,7 @@ import numpy as np
 
 from sonine_gen.generated import state_d3
 from sonine_gen.generated._runtime import _check_range
+from sonine_gen.simulation.estimators import BATCH_KEYS, batch_stats
 
 D = 3
 
@@ -458,25 +459,6 @@ def summarize(params: Params, config: Config, blocks: list[dict], wall: float = 
             out.update({f"{k}_{name}": v for name, v in batch_stats(x).items()})
     out["D0"], out["D0_err"] = out["D0_einstein"], out["D0_einstein_err"]
     return out
-
-
-#: the quantities whose block means get the independence checks of :func:`batch_stats`
-BATCH_KEYS = ("theta", "tau0", "a2", "a2_0", "D0_einstein", "theta_balance", "tau0_balance")
-#: block groupings of the batch-means check
-BATCH_GROUPS = (1, 2, 4)
-
-
-def batch_stats(x: np.ndarray) -> dict:
-    """Checks that the block means ``x`` are independent, so that their standard error is the
-    error: ``err_groups_1_2_4``, the standard error from the means of 1, 2 and 4 consecutive
-    blocks (the same within its scatter when the blocks are independent, growing with the
-    grouping when they are correlated), and ``lag1``, the lag-1 correlation of the block means
-    (-1/n on average for independent blocks)."""
-    errs = [float(x[: len(x) // g * g].reshape(-1, g).mean(1).std(ddof=1) / math.sqrt(len(x) // g))
-            for g in BATCH_GROUPS]
-    # constant block means (theta_balance of elastic grains, exactly 1) have no correlation to measure
-    lag1 = float(np.corrcoef(x[:-1], x[1:])[0, 1]) if np.ptp(x) > 0 else 0.0
-    return {"err_groups_1_2_4": errs, "lag1": lag1}
 
 
 def compare(record: dict) -> dict:

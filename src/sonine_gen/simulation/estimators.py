@@ -3,10 +3,15 @@
 :meth:`simulation.dsmc.Simulation.block` (and :mod:`simulation.event_driven`) average the
 per-sample ratio (3/5) <v^4>/<v^2>^2 - 1 over the N particles of each species.  A ratio of
 sample means is biased at order 1/N; :func:`measured` returns a record's value as an estimate
-of the N -> infinity one, which is what the kinetic theory predicts.
+of the N -> infinity one, which is what the kinetic theory predicts.  :func:`batch_stats` checks
+that a record's block means are independent, so that their standard error is its error.
 """
 
 from __future__ import annotations
+
+import math
+
+import numpy as np
 
 #: the per-sample kurtosis estimators of :meth:`Simulation.block` and the particle count of each
 KURTOSIS_N = {"a2": "N", "a2_0": "N0"}
@@ -27,3 +32,22 @@ def measured(record: dict, key: str) -> float:
     half to a third of a campaign point's error), everything else as measured."""
     x = record[key]
     return x - kurtosis_bias(record[KURTOSIS_N[key]], x) if key in KURTOSIS_N else x
+
+
+#: the quantities whose block means get the independence checks of :func:`batch_stats`
+BATCH_KEYS = ("theta", "tau0", "a2", "a2_0", "D0_einstein", "theta_balance", "tau0_balance")
+#: block groupings of the batch-means check
+BATCH_GROUPS = (1, 2, 4)
+
+
+def batch_stats(x: np.ndarray) -> dict:
+    """Checks that the block means ``x`` are independent, so that their standard error is the
+    error: ``err_groups_1_2_4``, the standard error from the means of 1, 2 and 4 consecutive
+    blocks (the same within its scatter when the blocks are independent, growing with the
+    grouping when they are correlated), and ``lag1``, the lag-1 correlation of the block means
+    (-1/n on average for independent blocks)."""
+    errs = [float(x[: len(x) // g * g].reshape(-1, g).mean(1).std(ddof=1) / math.sqrt(len(x) // g))
+            for g in BATCH_GROUPS]
+    # constant block means (theta_balance of elastic grains, exactly 1) have no correlation to measure
+    lag1 = float(np.corrcoef(x[:-1], x[1:])[0, 1]) if np.ptp(x) > 0 else 0.0
+    return {"err_groups_1_2_4": errs, "lag1": lag1}
