@@ -165,7 +165,10 @@ def _relaxation(g, tex_over_T, zeta, C4, cumulant):
     dV4 = -4 * g * V4 + 4 * (d + 2) * g * (Tex / m) * (d * T / m) + C4 * d * (d + 2) * (T / m) ** 2
     y = V4 / (d * (d + 2) * (T / m) ** 2)  # 1 + a, as a function of <V^4> and T
     da = (sp.diff(y, V4) * dV4 + sp.diff(y, T) * dT).subs(V4, d * (d + 2) * (T / m) ** 2 * (1 + cumulant))
-    return tuple(e.xreplace({Tex: tex_over_T * T}).subs({d: 3, T: 1}) for e in (dT / T, da))  # free of T
+    # free of T; m cancels from both (a is dimensionless), but only once simplified: set to 1 so
+    # that no symbol outside the model's unknowns and parameters is left (a lambdified m would
+    # be a sympy Symbol, and every call symbolic)
+    return tuple(e.xreplace({Tex: tex_over_T * T}).subs({d: 3, T: 1, m: 1}) for e in (dT / T, da))
 
 
 # ----------------------------------------------------------------- the generated coefficients

@@ -135,3 +135,7 @@ def test_the_time_dependent_balances_rest_on_the_steady_equations():
         diff = (got - want).xreplace(point).evalf(40)
         assert abs(diff) < 1e-35 * (1 + abs(want.xreplace(point).evalf(40))), diff
     assert not any(e.has(sp.Symbol("T")) for e in r.values())
+    # nothing but the unknowns and parameters: a stray symbol (the mass m, which cancels, was one)
+    # stays a sympy Symbol when lambdified, and every call turns symbolic
+    for k, e in r.items():
+        assert e.free_symbols <= set(m["unknowns"] + m["params"]), (k, e.free_symbols)
