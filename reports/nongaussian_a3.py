@@ -20,9 +20,9 @@ import sympy as sp
 from tqdm import tqdm
 
 from derivations import nongaussian_a3 as n3
-from reports.nongaussian import CAMPAIGN, STRONG, reference
+from reports.nongaussian import CAMPAIGN, STRONG, grains_first_step, host_n, simulated
 from sonine_gen.simulation.estimators import measured
-from sonine_gen.validation import reference as ref
+from sonine_gen.validation import nongaussian_mp, reference as ref
 
 COMPARED = ("theta", "a2", "tau0", "a2_0")
 
@@ -33,17 +33,22 @@ def _host_model():
     return [sp.lambdify(args, m[k], modules="mpmath") for k in ("theta", "a2", "a3")]
 
 
-def solve(point: dict, host_model, start: dict) -> dict:
+def solve(point: dict, host_model, start: dict, n_grains: int | None = None,
+          grains_first_step: float | None = None) -> dict:
     """theta, a2, a3, tau0, a2_0, a3_0 at ``point``: the grains' three equations by findroot
     from step 1's state ``start``, then the tracer's by the secant method in tau0, its two
     cumulants solved from their linear equations at each tau0 (the tracer's moments at exact
-    numbers, :func:`derivations.nongaussian_a3.tracer_rates`)."""
+    numbers, :func:`derivations.nongaussian_a3.tracer_rates`).  ``n_grains``,
+    ``grains_first_step``: the tracer's quantities as that DSMC measures them, in the host it
+    meets (``validation.nongaussian_mp.host_met``, as ``nongaussian_mp.solve``)."""
     mu, al, al0, phi, tex, om = (mp.mpf(point[k]) for k in ("mu", "alpha", "alpha0", "phi", "tex", "omega"))
     st = ref._State(mu, om, al, al0, phi, tex)
     lam, lam0, chi, c = st.lam(), st.lam0(), ref.chi(phi), ref.chi0(phi, om) * ((1 + om) / 2) ** 2
     th, a2, a3 = mp.findroot(lambda *u: [f(*u, al, lam, chi) for f in host_model],
                              [start["theta"], start["a2"], mp.mpf(0)])
-    g0 = lam0 / mp.sqrt(th)
+    host, shrink = (nongaussian_mp.host_met(st, th, n_grains, g) for g in (grains_first_step, None))
+    th_met = th * host  # the host's temperature the tracer meets
+    g0 = lam0 / mp.sqrt(th_met)
     exact = lambda x: sp.Rational(mp.nstr(x, 25))  # noqa: E731  the engine takes exact numbers
     cache = {}
 
@@ -54,17 +59,17 @@ def solve(point: dict, host_model, start: dict) -> dict:
                for k, v in r.items()}
         z, C4, C6 = lin["zeta0"], lin["C40"], lin["C60"]
         A = mp.matrix([[-4 * g0 + 2 * z[1] + C4[1], 2 * z[2] + C4[2]],
-                       [-18 * g0 + 6 * g0 / (th * t0) + C6[1], 6 * g0 + C6[2]]])
-        b = mp.matrix([-(2 * z[0] + C4[0]), -(-6 * g0 + 6 * g0 / (th * t0) + C6[0])])
+                       [-18 * g0 + 6 * g0 / (th_met * t0) + C6[1], 6 * g0 + C6[2]]])
+        b = mp.matrix([-(2 * z[0] + C4[0]), -(-6 * g0 + 6 * g0 / (th_met * t0) + C6[0])])
         x = mp.lu_solve(A, b)
         zeta0 = z[0] + z[1] * x[0] + z[2] * x[1]
         cache[t0] = (x[0], x[1])
-        return t0 * zeta0 + 2 * g0 * (t0 - 1 / th)
+        return t0 * zeta0 + 2 * g0 * (t0 - 1 / th_met)
 
     t0 = mp.findroot(tracer, (start["tau0"], start["tau0"] * (1 + mp.mpf("1e-4"))), solver="secant",
                      tol=mp.mpf("1e-24"))
     tracer(t0)
-    return {"theta": th, "a2": a2, "a3": a3, "tau0": t0, "a2_0": cache[t0][0], "a3_0": cache[t0][1]}
+    return {"theta": th, "a2": a2, "a3": a3, "tau0": t0 * host / shrink, "a2_0": cache[t0][0], "a3_0": cache[t0][1]}
 
 
 def main(argv=None) -> dict:
@@ -78,8 +83,8 @@ def main(argv=None) -> dict:
         rows = []
         for p in tqdm(points, desc=name, unit="point"):
             with mp.workdps(30):
-                one = reference(p)["sonine"]
-                res = {"a2": one, "a3": solve(p, host_model, one)}
+                one = simulated(p)["sonine"]  # the theory of the simulated system, as nongaussian.md
+                res = {"a2": one, "a3": solve(p, host_model, one, host_n(p), grains_first_step(p))}
             for m in res:
                 for k in COMPARED:
                     chi2[m][k] += ((measured(p, k) - float(res[m][k])) / p[f"{k}_err"]) ** 2 / len(points)

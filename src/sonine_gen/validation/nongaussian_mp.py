@@ -46,6 +46,15 @@ def compile_model(model: dict) -> Model:
                  sp.lambdify((a2, alpha), model["zeta"], modules="mpmath"))
 
 
+def host_met(st, theta, n_grains: int | None, grains_first_step: float | None):
+    """The temperature of the host a DSMC's tracer meets, over theta T_ex (``solve``): (N - 1)/N
+    for ``n_grains`` grains with their drift removed, times 1 - eps for the grains-first step."""
+    shrink = 1 if n_grains is None else 1 - mp.mpf(1) / n_grains
+    if grains_first_step is None:
+        return shrink
+    return shrink * (1 - st.lam() * (1 / theta - 1) * mp.mpf(grains_first_step))
+
+
 def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None,
           grains_first_step: float | None = None) -> dict:
     """{"gaussian": {...}, "sonine": {...}} of theta, a2, tau0, a2_0 (mpf) at ``point`` (keys mu,
@@ -66,17 +75,14 @@ def solve(point: dict, model: Model, dps: int = 30, n_grains: int | None = None,
         mu, om, al, al0, phi, tex = (mp.mpf(point[k]) for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex"))
         st = ref._State(mu, om, al, al0, phi, tex)
         th = st.theta()
-        shrink = 1 if n_grains is None else 1 - mp.mpf(1) / n_grains
-
-        def cooled(theta):  # 1 - eps of the grains-first step at the grains' theta
-            return 1 if grains_first_step is None else 1 - st.lam() * (1 / theta - 1) * mp.mpf(grains_first_step)
-
         gauss = {"theta": th, "a2": mp.mpf(0), "tau0": st.tau0(th), "a2_0": mp.mpf(0)}
         c0, sbar = ref.chi0(phi, om), (1 + om) / 2
         params = (mu, al, al0, st.lam(), st.lam0(), ref.chi(phi), c0, sbar)
         x = mp.findroot(lambda *u: [f(*u, *params) for f in model.residuals], [gauss[k] for k in KEYS])
         son = dict(zip(KEYS, (x[i] for i in range(4))))
-        host = {"gaussian": shrink * cooled(th), "sonine": shrink * cooled(son["theta"])}  # the host met, / theta
+        shrink = host_met(st, th, n_grains, None)
+        host = {name: host_met(st, s["theta"], n_grains, grains_first_step)  # the host met, / theta
+                for name, s in (("gaussian", gauss), ("sonine", son))}
         if host["gaussian"] != 1:
             gauss["tau0"] = st.tau0(th * host["gaussian"])
             t = mp.findroot(lambda t0, b0: [f(son["theta"] * host["sonine"], son["a2"], t0, b0, *params)
