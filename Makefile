@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport dsmc-normal-solution dsmc-step-check docs clean-venv
+.PHONY: all generated run test tex-deps check-generated bench accuracy maps convergence transport-orders limits tex resonance figures dsmc dsmc-relaxation reliability order-maps nongaussian nongaussian-transport dsmc-normal-solution dsmc-step-check dsmc-balance-check docs clean-venv
 
 all: generated
 
@@ -128,6 +128,10 @@ dsmc-normal-solution: $(STAMP)
 # the grains-first collision step's O(dt) bias of T0 against the symmetric step: docs/dsmc/step_check.json (~8 min)
 dsmc-step-check: $(STAMP)
 	$(PY) -m reports.dsmc_step_check
+
+# the energy-balance estimators' errors over 20 seeds and their time-step dependence: docs/dsmc/balance_check.md (~15 min)
+dsmc-balance-check: $(STAMP)
+	$(PY) -m reports.dsmc_balance_check
 
 clean-venv:
 	rm -rf $(VENV)

@@ -1,6 +1,7 @@
 """The committed DSMC records of the collision-step check against the theory of the system each
 one simulated (docs/dsmc/step_check.json, ``python -m reports.dsmc_step_check``; issue 17, step 7),
-and the campaign's energy-balance estimators against the Sonine state (step 8).
+the campaign's energy-balance estimators against the Sonine state, and the check of the block
+errors over 20 seeds and of the time step (docs/dsmc/balance_{seeds,steps}.json, step 8).
 
 The grains-first step shows its tracers a host cooled by eps = zeta dt/2; ``nongaussian_mp.solve``
 with ``grains_first_step`` is the tracer's steady state in that host.  These records are
@@ -76,3 +77,43 @@ def test_the_campaigns_energy_balance_meets_the_sonine_state():
     chi = balance_rows(recs)[1]
     assert chi[("sonine", "tau0_balance")] < chi[("gaussian", "tau0_balance")] - 0.5
     assert chi[("sonine", "tau0_balance")] < 1.4
+
+
+def test_twenty_seeds_scatter_as_their_block_errors_say():
+    """docs/dsmc/balance_seeds.json (``python -m reports.dsmc_balance_check``): 20 seeds of one
+    campaign point.  For independent Gaussian blocks the run means scatter by their rms block
+    error, within 1 +- 3/sqrt(2 * 19) = 0.51-1.49 (3 sigma of a sample sd of 20), and the block
+    errors scatter by 1/sqrt(2 * 19) = 0.16 of their rms, whose own sample sd of 20 is known to
+    16 %: below 0.24 at 3 sigma (the campaign's balance theta errors, 0.43-1.36, would read
+    about 0.24).  The means of the 20 runs, with the error from their scatter, lie within 3 of
+    the Sonine state of the simulated system, and D0* within 3 of its 8th Sonine order."""
+    from reports.dsmc_balance_check import SEED_KEYS, SEEDS, error_scatter, seed_theory
+
+    recs = json.loads((ROOT / "docs" / "dsmc" / "balance_seeds.json").read_text())
+    assert sorted(r["seed"] for r in recs) == list(SEEDS)
+    theory = seed_theory(recs[0])
+    for key in SEED_KEYS:
+        s = error_scatter(recs, key)
+        assert abs(s["means"] - 1) < 3 * s["means_expected_sd"], (key, s)
+        assert s["spread"] < s["spread_expected"] * (1 + 3 / (2 * 19) ** 0.5), (key, s)
+        assert abs(s["mean"] - theory[key][0]) < 3 * s["mean_err"], (key, s, theory[key])
+
+
+def test_the_balance_estimators_have_no_slope_with_the_time_step():
+    """docs/dsmc/balance_steps.json: the check point at dt = 0.01-0.08 tau_c, 48 blocks each.
+    The symmetric step's error is O(dt^2), below these errors at dt <= 0.08 (step 7's strong point
+    shows none at 0.08), so every balance theta and tau0 lies within 3 sigma of the Sonine state
+    of the simulated system and neither has a linear slope in dt beyond 3 of its errors (checks.json's
+    12-block tau0 had one of 2.6)."""
+    from reports.dsmc_balance_check import STEPS, slope
+    from reports.nongaussian import simulated
+
+    recs = json.loads((ROOT / "docs" / "dsmc" / "balance_steps.json").read_text())
+    assert sorted(r["dt_tau_c"] for r in recs) == sorted(STEPS)
+    for r in recs:
+        th = simulated(r)["sonine"]
+        for key in ("theta", "tau0"):
+            assert abs(r[f"{key}_balance"] - float(th[key])) < 3 * r[f"{key}_balance_err"], (r["dt_tau_c"], key)
+    for key in ("theta_balance", "tau0_balance"):
+        s, e = slope(recs, key)
+        assert abs(s) < 3 * e, (key, s, e)
