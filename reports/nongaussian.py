@@ -170,23 +170,27 @@ BATCH = ("theta", "tau0", "a2", "a2_0", "D0_einstein")
 
 
 #: the quantities whose efficiency sigma sqrt(t) the cost table gives
-COST = ("theta", "tau0", "a2", "a2_0", "D0")
+COST = ("theta", "tau0", "a2", "a2_0", "D0", "theta_balance", "tau0_balance")
 
 
 def cost_rows(points: list[dict]) -> list[str]:
-    """What each DSMC point cost: wall time on one core and, per quantity, the efficiency
-    sigma sqrt(t) (the error one core would reach in one second; the error after t seconds is it
-    over sqrt(t)), with the medians over the points."""
+    """What each DSMC point cost: wall time on one core and, per quantity that every point
+    measures, the efficiency sigma sqrt(t) (the error one core would reach in one second; the
+    error after t seconds is it over sqrt(t)), with the medians over the points."""
     import numpy as np
 
-    rows, eff = [], {k: [] for k in COST}
+    keys = [k for k in COST if all(f"{k}_err" in p for p in points)]
+    rows, eff = [], {k: [] for k in keys}
     for p in points:
-        for k in COST:
-            eff[k].append(p[f"{k}_err"] * math.sqrt(p["wall_s"]))
+        cells = []
+        for k in keys:  # an error of 0 is exact (the elastic control's balance theta): no efficiency
+            e = p[f"{k}_err"] * math.sqrt(p["wall_s"])
+            eff[k] += [e] if e else []
+            cells.append(f"{e:.2g}" if e else "exact")
         rows.append(f"| {p['mu']:g} | {p['alpha']:g} | {p['alpha0']:g} | {p['phi']:g} | {p['tex']:g} | "
-                    f"{p['N']} + {p['N0']} | {p['wall_s']:.0f} s | " + " | ".join(f"{eff[k][-1]:.2g}" for k in COST) + " |")
-    head = ["| μ | α | α0 | φ | T_ex* | N + N0 | wall, one core | " + " | ".join(f"σ√t {k}" for k in COST) + " |",
-            "|" + "---|" * (7 + len(COST))]
+                    f"{p['N']} + {p['N0']} | {p['wall_s']:.0f} s | " + " | ".join(cells) + " |")
+    head = ["| μ | α | α0 | φ | T_ex* | N + N0 | wall, one core | " + " | ".join(f"σ√t {k}" for k in keys) + " |",
+            "|" + "---|" * (7 + len(keys))]
     med = (f"| median | | | | | | {np.median([p['wall_s'] for p in points]):.0f} s | "
            + " | ".join(f"{np.median(v):.2g}" for v in eff.values()) + " |")
     return head + rows + [med]
