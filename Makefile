@@ -121,7 +121,8 @@ nongaussian: $(STAMP)
 nongaussian-transport: $(STAMP)
 	$(PY) -m reports.nongaussian_transport
 
-# the normal solution's slope dT0/dT by DSMC against both states: docs/dsmc/normal_solution.{json,md} (~45 min)
+# the normal solution's slope dT0/dT by DSMC against both states: docs/dsmc/normal_solution.{json,md} (~45 min;
+# --point inelastic: alpha = alpha0 = 0.5, normal_solution_inelastic.{json,md}, ~55 min)
 dsmc-normal-solution: $(STAMP)
 	$(PY) -m reports.dsmc_normal_solution
 
