@@ -130,7 +130,7 @@ dsmc-normal-solution: $(STAMP)
 dsmc-step-check: $(STAMP)
 	$(PY) -m reports.dsmc_step_check
 
-# the energy-balance estimators' errors over 20 seeds and their time-step dependence: docs/dsmc/balance_check.md (~15 min)
+# the energy-balance estimators' errors over 20 seeds and their time-step dependence: docs/dsmc/balance_check.md (~17 min)
 dsmc-balance-check: $(STAMP)
 	$(PY) -m reports.dsmc_balance_check
 

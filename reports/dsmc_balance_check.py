@@ -14,7 +14,7 @@ Two seeded run sets, kept in docs/dsmc/ as they finish (resumable, like `make ds
   checks.json fell by 2.6 sigma from dt = 0.04 to 0.01, where the symmetric step's O(dt^2)
   error predicts nothing visible.
 
-Prints both tables and writes docs/dsmc/balance_check.md (about 10 minutes on two cores).
+Prints both tables and writes docs/dsmc/balance_check.md (about 17 minutes on two cores).
 
     python -m reports.dsmc_balance_check
 """
@@ -22,7 +22,6 @@ Prints both tables and writes docs/dsmc/balance_check.md (about 10 minutes on tw
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 
@@ -36,6 +35,10 @@ SEEDS = range(700, 720)
 STEP_POINT = dsmc.Params(0.5, 0.5, 0.9, 0.7, 0.2, 1.0)  # dsmc_campaign.check_points'
 STEPS = (0.01, 0.02, 0.04, 0.08)
 DOC = OUT / "balance_check.md"
+
+
+def _where(p: dsmc.Params) -> str:
+    return f"μ = {p.mu:g}, ω = {p.omega:g}, α = {p.alpha:g}, α0 = {p.alpha0:g}, φ = {p.phi:g}, T_ex* = {p.tex:g}"
 
 
 def seed_points():
@@ -63,9 +66,9 @@ def error_scatter(records: list[dict], key: str) -> dict:
             "mean": float(x.mean()), "mean_err": float(x.std(ddof=1) / math.sqrt(len(x)))}
 
 
-def slope(records: list[dict], key: str, power: int = 1) -> tuple[float, float]:
-    """Weighted least-squares slope of ``key`` against dt^power and its error."""
-    h = np.array([r["dt_tau_c"] for r in records]) ** power
+def slope(records: list[dict], key: str) -> tuple[float, float]:
+    """Weighted least-squares slope of ``key`` against dt (per tau_c) and its error."""
+    h = np.array([r["dt_tau_c"] for r in records])
     y = np.array([r[key] for r in records])
     w = 1 / np.array([r[f"{key}_err"] for r in records]) ** 2
     hb = (w * h).sum() / w.sum()
@@ -125,14 +128,13 @@ def main() -> None:
     md = ["# The energy-balance estimators: their errors and the time step (issue 17, step 8)", "",
           "Printed by `python -m reports.dsmc_balance_check` from `docs/dsmc/balance_seeds.json` and "
           "`balance_steps.json` (seeded; see the module docstring).", "",
-          f"## {len(seeds)} seeds of one campaign point (μ = ω = 0.5, α = 0.9, α0 = 0.8, φ = 0.2, T_ex* = 1; "
+          f"## {len(seeds)} seeds of one campaign point ({_where(SEED_POINT)}; "
           f"N = {seeds[0]['N']}, N0 = {seeds[0]['N0']}, {seeds[0]['n_blocks']} blocks of "
           f"{seeds[0]['block_length_tau_c']:.1f} τ_c)", "",
           "Theory: the simulated system's (`reports.nongaussian.simulated`; D0*: `d0_theory`'s 8th order). "
           "The means' z use the error from the scatter of the run means.", "",
           *seed_rows(seeds, theory), "",
-          "## The time step at the check point (μ = ω = 0.5, α = 0.9, α0 = 0.7, φ = 0.2, T_ex* = 1; "
-          f"{steps[0]['n_blocks']} blocks)", "",
+          f"## The time step at the check point ({_where(STEP_POINT)}; {steps[0]['n_blocks']} blocks)", "",
           "z against the Sonine state of the simulated system; the slope is a weighted linear fit in Δt.", "",
           *step_rows(steps)]
     DOC.write_text("\n".join(md) + "\n")
