@@ -31,7 +31,7 @@ def test_the_normal_solutions_slope_meets_the_sonine_balances(name):
     sc = POINTS[name]
     rec = json.loads((ROOT / "docs" / "dsmc" / f"{sc.stem}.json").read_text())
     assert {k: rec[k] for k in ("mu", "omega", "alpha", "alpha0", "phi", "tex")} == vars(sc.point)
-    assert tuple(rec.get("window", sc.window)) == sc.window and rec["duration"] == sc.duration
+    assert tuple(rec["window"]) == sc.window and rec["duration"] == sc.duration
     t = np.array(rec["t"])
     z = {state: (rec["slope"] - slope(theory(sc.point, t, FACTOR, frozen), t, sc.window)) / rec["slope_err"]
          for state, frozen in (("sonine", False), ("gaussian", True))}
